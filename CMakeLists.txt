@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(sph LANGUAGES C CXX)  # C: VTK's HDF5 find module needs it
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(SPH_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest 1.12 REQUIRED)
+find_package(benchmark 1.7 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+if(SPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

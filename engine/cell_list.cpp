@@ -1,0 +1,77 @@
+#include "engine/cell_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+
+template <int D>
+CellList<D>::CellList(const Point& lo, const Point& hi, double cutoff_m)
+    : lo_(lo), cutoff_(cutoff_m) {
+  if (!(cutoff_m > 0.0)) throw std::invalid_argument("cell list: cutoff must be > 0");
+  edge_ = cutoff_m;
+  invEdge_ = 1.0 / edge_;
+  Index cells = 1;
+  for (int d = 0; d < D; ++d) {
+    if (!(hi[d] > lo[d])) throw std::invalid_argument("cell list: empty box along axis " + std::to_string(d));
+    n_[d] = static_cast<Index>(std::floor((hi[d] - lo[d]) * invEdge_)) + 1 + 2;  // + padding
+    cells *= n_[d];
+  }
+  if (cells > (Index{1} << 30))
+    throw std::invalid_argument("cell list: " + std::to_string(cells) +
+                                " cells; the domain box is too large for the kernel support");
+  cellStart_.assign(static_cast<std::size_t>(cells) + 1, 0);
+}
+
+template <int D>
+void CellList<D>::build(const ParticleStore<D>& store) {
+  const Index n = store.size();
+  const Index cells = cellCount();
+  cellOfParticle_.resize(static_cast<std::size_t>(n));
+  sorted_.resize(static_cast<std::size_t>(n));
+  const int threads = omp_get_max_threads();
+  threadCounts_.assign(static_cast<std::size_t>(threads) * static_cast<std::size_t>(cells), 0);
+
+  // Each thread bins a fixed contiguous chunk into its own histogram, so the fill below can
+  // place particles without atomics and in the same order for any thread count.
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const Index begin = n * t / nt, end = n * (t + 1) / nt;
+    std::int32_t* counts = threadCounts_.data() + static_cast<std::size_t>(t) * cells;
+    for (Index i = begin; i < end; ++i) {
+      const auto c = static_cast<std::int32_t>(cellOf(store, i));
+      cellOfParticle_[static_cast<std::size_t>(i)] = c;
+      ++counts[c];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // Exclusive scan over (cell, thread): thread t's particles of cell c follow thread t-1's.
+      std::int32_t running = 0;
+      for (Index c = 0; c < cells; ++c) {
+        cellStart_[static_cast<std::size_t>(c)] = running;
+        for (int u = 0; u < nt; ++u) {
+          std::int32_t& slot = threadCounts_[static_cast<std::size_t>(u) * cells + c];
+          const std::int32_t count = slot;
+          slot = running;
+          running += count;
+        }
+      }
+      cellStart_[static_cast<std::size_t>(cells)] = running;
+    }
+    for (Index i = begin; i < end; ++i) {
+      const std::int32_t c = cellOfParticle_[static_cast<std::size_t>(i)];
+      sorted_[static_cast<std::size_t>(counts[c]++)] = static_cast<std::int32_t>(i);
+    }
+  }
+}
+
+template class CellList<2>;
+template class CellList<3>;
+
+}  // namespace sph

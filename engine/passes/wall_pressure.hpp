@@ -1,0 +1,49 @@
+#pragma once
+/// @file wall_pressure.hpp
+/// @brief wallPressurePass: boundary pressure extrapolated from the fluid (Adami et al. 2012,
+/// eq. 27; Xu et al. 2013), physics notes section 3.
+///   p_w = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf ] / sum_f W_wf
+/// over fluid neighbours f; a_w = 0 (fixed walls); p_w = 0 where no fluid is near.
+/// Each dummy then copies the pressure of its nearest wall particle; wall and dummy densities
+/// follow from the inverse EOS so that m/rho and p/rho^2 in the force passes are consistent.
+/// Reads x, p, rhoPred (fluid); writes p, rhoPred (wall and dummy ranges).
+#include <algorithm>
+
+#include "engine/cell_list.hpp"
+#include "engine/particle_store.hpp"
+#include "engine/settings.hpp"
+#include "kernels/tait.hpp"
+
+namespace sph {
+
+template <int D, class Kernel>
+void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+                      const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
+  const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index w = begin; w < end; ++w) {
+    double sumPW = 0.0, sumW = 0.0, hydro = 0.0;
+    cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
+      if (f >= nFluid) return;  // only fluid carries information to the wall
+      const double W = kernel.W(r);
+      sumPW += s.p[f] * W;
+      sumW += W;
+      double gx = 0.0;
+      for (int d = 0; d < D; ++d) gx += gravity_ms2[d] * x_wf[d];
+      hydro += s.rhoPred[f] * gx * W;
+    });
+    double p_w = sumW > 0.0 ? (sumPW + hydro) / sumW : 0.0;
+    if (clampNegative) p_w = std::max(p_w, 0.0);
+    s.p[w] = p_w;
+    s.rhoPred[w] = eos.density(p_w);
+  }
+  const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index k = 0; k < nDummy; ++k) {
+    const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
+    s.p[dummyBegin + k] = s.p[w];
+    s.rhoPred[dummyBegin + k] = s.rhoPred[w];
+  }
+}
+
+}  // namespace sph

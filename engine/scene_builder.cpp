@@ -1,0 +1,239 @@
+#include "engine/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace sph {
+
+namespace {
+
+template <int D>
+using Point = std::array<double, D>;
+
+template <int D>
+Point<D> toPoint(const Vec3& v) {
+  Point<D> p;
+  for (int d = 0; d < D; ++d) p[d] = v[d];
+  return p;
+}
+
+double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+/// Number of intervals of about dx that fit a length, at least one.
+long intervalsFor(double length, double dx) { return std::max(1L, std::lround(length / dx)); }
+
+template <int D>
+struct FluidPoints {
+  std::vector<Point<D>> position, velocity;
+};
+
+template <int D>
+void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
+  const Point<D> vel = toPoint<D>(b.velocity_ms);
+  std::array<long, D> lo{}, hi{};  // lattice index range per axis (inclusive)
+  Point<D> origin{};
+  for (int d = 0; d < D; ++d) {
+    if (b.shape == FluidBlock::Shape::Box) {
+      // Cell-centred: each particle stands for the dx-wide cell around it.
+      origin[d] = b.min[d] + 0.5 * dx;
+      lo[d] = 0;
+      hi[d] = static_cast<long>(std::floor((b.max[d] - b.min[d]) / dx + 1e-9)) - 1;
+    } else {
+      origin[d] = b.centre[d];  // a node sits at the centre
+      const long k = static_cast<long>(std::ceil(b.radius_m / dx)) + 1;
+      lo[d] = -k;
+      hi[d] = k;
+    }
+  }
+  const double keep2 = std::pow(b.radius_m + 0.25 * dx, 2);
+  std::array<long, D> k = lo;
+  while (true) {
+    Point<D> pos;
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      pos[d] = origin[d] + static_cast<double>(k[d]) * dx;
+      const double off = static_cast<double>(k[d]) * dx;
+      r2 += off * off;
+    }
+    if (b.shape == FluidBlock::Shape::Box || r2 <= keep2) {
+      out.position.push_back(pos);
+      out.velocity.push_back(vel);
+    }
+    int d = 0;
+    for (; d < D; ++d) {
+      if (++k[d] <= hi[d]) break;
+      k[d] = lo[d];
+    }
+    if (d == D) break;
+  }
+}
+
+/// Wall and dummy positions of one wall, before they are appended (walls first, then dummies).
+template <int D>
+struct WallPoints {
+  std::vector<Point<D>> wall, dummy;
+};
+
+template <int D>
+WallPoints<D> segmentPoints(const WallSpec& w, double dx, int layers) {
+  WallPoints<D> out;
+  const Vec3 t = {w.to[0] - w.from[0], w.to[1] - w.from[1], 0.0};
+  const double length = norm(t);
+  const long n = intervalsFor(length, dx);
+  const double ds = length / static_cast<double>(n);
+  const Vec3 tHat = {t[0] / length, t[1] / length, 0.0};
+  // Dummy rows run `layers` spacings past each end, so fluid near an end still sees a full wall.
+  for (int l = 0; l <= layers; ++l)
+    for (long k = (l == 0 ? 0 : -layers); k <= (l == 0 ? n : n + layers); ++k) {
+      Point<D> p;
+      for (int d = 0; d < D; ++d)
+        p[d] = w.from[d] + static_cast<double>(k) * ds * tHat[d] - l * dx * w.normal[d];
+      (l == 0 ? out.wall : out.dummy).push_back(p);
+    }
+  return out;
+}
+
+template <int D>
+WallPoints<D> rectanglePoints(const WallSpec& w, double dx, int layers) {
+  WallPoints<D> out;
+  const double lu = norm(w.edgeU), lv = norm(w.edgeV);
+  const long nu = intervalsFor(lu, dx), nv = intervalsFor(lv, dx);
+  for (int l = 0; l <= layers; ++l) {
+    const long ext = l == 0 ? 0 : layers;
+    for (long a = -ext; a <= nu + ext; ++a)
+      for (long b = -ext; b <= nv + ext; ++b) {
+        Point<D> p;
+        for (int d = 0; d < D; ++d)
+          p[d] = w.origin[d] + static_cast<double>(a) / nu * w.edgeU[d] +
+                 static_cast<double>(b) / nv * w.edgeV[d] - l * dx * w.normal[d];
+        (l == 0 ? out.wall : out.dummy).push_back(p);
+      }
+  }
+  return out;
+}
+
+/// A closed container: lattice nodes on its faces are walls, nodes outside within `layers`
+/// spacings are dummies; open faces get neither (nor does anything beyond them).
+template <int D>
+WallPoints<D> boxPoints(const WallSpec& w, double dx, int layers) {
+  WallPoints<D> out;
+  std::array<long, D> n{};
+  std::array<double, D> step{};
+  for (int d = 0; d < D; ++d) {
+    n[d] = intervalsFor(w.max[d] - w.min[d], dx);
+    step[d] = (w.max[d] - w.min[d]) / static_cast<double>(n[d]);
+  }
+  auto open = [&](int axis, bool maxSide) { return (w.openFaces >> (2 * axis + (maxSide ? 1 : 0))) & 1u; };
+  std::array<long, D> k;
+  k.fill(-layers);
+  while (true) {
+    bool inside = true, onClosedFace = false, beyondOpen = false, outside = false;
+    for (int d = 0; d < D; ++d) {
+      if (k[d] > 0 && k[d] < n[d]) continue;
+      inside = false;
+      if (k[d] == 0 || k[d] == n[d]) {
+        if (!open(d, k[d] == n[d])) onClosedFace = true;
+      } else {
+        outside = true;
+        if (open(d, k[d] > n[d])) beyondOpen = true;
+      }
+    }
+    if (!inside && !beyondOpen) {
+      Point<D> p;
+      for (int d = 0; d < D; ++d) p[d] = w.min[d] + static_cast<double>(k[d]) * step[d];
+      if (outside) {
+        out.dummy.push_back(p);
+      } else if (onClosedFace) {
+        out.wall.push_back(p);
+      }
+    }
+    int d = 0;
+    for (; d < D; ++d) {
+      if (++k[d] <= n[d] + layers) break;
+      k[d] = -layers;
+    }
+    if (d == D) break;
+  }
+  return out;
+}
+
+template <int D>
+double distance2(const Point<D>& a, const Point<D>& b) {
+  double r2 = 0.0;
+  for (int d = 0; d < D; ++d) r2 += (a[d] - b[d]) * (a[d] - b[d]);
+  return r2;
+}
+
+}  // namespace
+
+int dummyLayers(const WallSpec& wall, const Settings& settings) {
+  if (wall.layers > 0) return wall.layers;
+  // Support radius is 2h = 2 (h/dx) dx: that many lattice rows, rounded up.
+  return static_cast<int>(std::ceil(2.0 * settings.numerics.smoothingRatio - 1e-9));
+}
+
+template <int D>
+ParticleStore<D> buildScene(const Settings& settings) {
+  const double dx = settings.numerics.spacing_m;
+  const double rho0 = settings.physics.density_kgm3;
+  const double mass = rho0 * std::pow(dx, D);
+  FluidPoints<D> fluid;
+  for (const FluidBlock& b : settings.fluids) addFluidBlock(fluid, b, dx);
+  if (fluid.position.empty())
+    throw SceneError("numerics.spacing = " + std::to_string(dx) + " m leaves no fluid particle");
+
+  std::vector<WallPoints<D>> walls;
+  for (const WallSpec& w : settings.walls) {
+    const int layers = dummyLayers(w, settings);
+    switch (w.shape) {
+      case WallSpec::Shape::Segment: walls.push_back(segmentPoints<D>(w, dx, layers)); break;
+      case WallSpec::Shape::Rectangle: walls.push_back(rectanglePoints<D>(w, dx, layers)); break;
+      case WallSpec::Shape::Box: walls.push_back(boxPoints<D>(w, dx, layers)); break;
+    }
+  }
+  Eigen::Index nWall = 0, nDummy = 0;
+  for (const auto& w : walls) {
+    nWall += static_cast<Eigen::Index>(w.wall.size());
+    nDummy += static_cast<Eigen::Index>(w.dummy.size());
+  }
+  ParticleStore<D> s;
+  s.resize(static_cast<Eigen::Index>(fluid.position.size()), nWall, nDummy);
+  s.m.setConstant(mass);
+  s.rho.setConstant(rho0);
+  s.rhoPred.setConstant(rho0);
+  Eigen::Index i = 0;
+  auto place = [&](const Point<D>& pos, const Point<D>* vel) {
+    for (int d = 0; d < D; ++d) {
+      s.x[d][i] = pos[d];
+      s.v[d][i] = s.vPred[d][i] = vel ? (*vel)[d] : 0.0;
+    }
+    ++i;
+  };
+  for (std::size_t k = 0; k < fluid.position.size(); ++k) place(fluid.position[k], &fluid.velocity[k]);
+  for (const auto& w : walls)
+    for (const auto& p : w.wall) place(p, nullptr);
+  // Each dummy copies the pressure of the nearest wall particle of its own wall.
+  s.nearestWall.reserve(static_cast<std::size_t>(nDummy));
+  std::int32_t wallOffset = 0;
+  for (const auto& w : walls) {
+    for (const auto& p : w.dummy) {
+      std::int32_t best = 0;
+      double bestR2 = std::numeric_limits<double>::max();
+      for (std::size_t k = 0; k < w.wall.size(); ++k) {
+        const double r2 = distance2<D>(p, w.wall[k]);
+        if (r2 < bestR2) { bestR2 = r2; best = static_cast<std::int32_t>(k); }
+      }
+      place(p, nullptr);
+      s.nearestWall.push_back(wallOffset + best);
+    }
+    wallOffset += static_cast<std::int32_t>(w.wall.size());
+  }
+  return s;
+}
+
+template ParticleStore<2> buildScene<2>(const Settings&);
+template ParticleStore<3> buildScene<3>(const Settings&);
+
+}  // namespace sph

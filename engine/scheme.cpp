@@ -1,0 +1,43 @@
+#include "engine/scheme.hpp"
+
+namespace sph {
+
+Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
+  Scheme s;
+  s.kernel = settings.numerics.kernel;
+  s.walls = sceneHasWalls;
+  s.stress = settings.physics.viscosity_Pas > 0.0;
+  s.artificialViscosity = settings.physics.avAlpha > 0.0 || settings.physics.avBeta > 0.0;
+  const Vec3& g = settings.physics.gravity_ms2;
+  s.gravity = g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0;
+  s.energy = settings.physics.computeEnergy;
+  return s;
+}
+
+std::vector<std::string> Scheme::passes() const {
+  std::vector<std::string> p = {"cell_list", "equation_of_state"};
+  if (walls) p.push_back("wall_pressure");
+  if (stress) p.push_back("velocity_gradient");
+  p.push_back("continuity");
+  std::string momentum = "momentum(pressure";
+  if (stress) momentum += "+stress";
+  if (artificialViscosity) momentum += "+artificial_viscosity";
+  if (gravity) momentum += "+gravity";
+  p.push_back(momentum + ")");
+  if (energy) p.push_back("energy");
+  return p;
+}
+
+std::vector<std::string> Scheme::fields() const {
+  std::vector<std::string> f = {"position", "velocity", "velocity_pred", "acceleration", "density",
+                                "density_pred", "density_rate", "pressure", "mass", "kind", "id"};
+  if (walls) f.push_back("nearest_wall");
+  if (stress) f.push_back("stress");
+  if (energy) {
+    f.push_back("energy");
+    f.push_back("energy_rate");
+  }
+  return f;
+}
+
+}  // namespace sph

@@ -1,0 +1,27 @@
+#pragma once
+/// @file scheme.hpp
+/// @brief Which passes and per-pair terms a scene uses, decided once from its settings.
+#include <string>
+#include <vector>
+
+#include "engine/settings.hpp"
+
+namespace sph {
+
+struct Scheme {
+  KernelType kernel = KernelType::CubicSpline;
+  bool walls = false;                ///< wall-pressure pass (scene has wall particles)
+  bool stress = false;               ///< velocity-gradient pass and Newtonian stress (eta > 0)
+  bool artificialViscosity = false;  ///< Monaghan Pi_ij term (alpha or beta > 0)
+  bool gravity = false;              ///< body force term (g != 0)
+  bool energy = false;               ///< energy pass and e field
+
+  /// Pass names in the order they run each step.
+  std::vector<std::string> passes() const;
+  /// Names of the per-particle fields allocated.
+  std::vector<std::string> fields() const;
+};
+
+Scheme resolveScheme(const Settings& settings, bool sceneHasWalls);
+
+}  // namespace sph

@@ -1,0 +1,86 @@
+#pragma once
+/// @file settings.hpp
+/// @brief Plain, validated run settings and scene description handed from io/ to the engine.
+/// Dimension-independent: vectors are 3-component; 2D runs ignore the third component.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+using Vec3 = std::array<double, 3>;
+
+enum class KernelType { CubicSpline, WendlandC2 };
+
+/// What happens to a fluid particle that leaves the domain box.
+enum class ExitPolicy { Drop, Error };
+
+struct PhysicsSettings {
+  double density_kgm3 = 1000.0;       ///< rho0, reference density
+  double soundSpeed_ms = 20.0;        ///< c0, numerical speed of sound
+  double gamma = 7.0;                 ///< Tait exponent
+  double viscosity_Pas = 0.0;         ///< dynamic viscosity eta (Newtonian stress)
+  double avAlpha = 0.0;               ///< Monaghan artificial viscosity alpha
+  double avBeta = 0.0;                ///< Monaghan artificial viscosity beta
+  Vec3 gravity_ms2 = {0.0, 0.0, 0.0}; ///< body acceleration
+  bool clampWallPressure = false;     ///< p_w >= 0 on wall particles
+  bool computeEnergy = true;          ///< run the energy pass and keep the e field
+};
+
+struct NumericsSettings {
+  double spacing_m = 0.0;                     ///< dx, initial particle spacing
+  KernelType kernel = KernelType::CubicSpline;
+  double smoothingRatio = 1.3;                ///< h / dx
+};
+
+struct TimeSettings {
+  double end_s = 0.0;
+  std::optional<double> fixedStep_s;  ///< empty = automatic from the limits
+  double autoSafety = 1.0;            ///< automatic dt = autoSafety * min(limits)
+  bool allowUnstable = false;         ///< accept a fixed dt above the stability limit
+};
+
+struct DomainSettings {
+  Vec3 min = {0, 0, 0};
+  Vec3 max = {0, 0, 0};
+  ExitPolicy onExit = ExitPolicy::Error;
+};
+
+/// A block of fluid on a square/cubic lattice with spacing dx.
+struct FluidBlock {
+  enum class Shape { Box, Ball };  ///< Box: rectangle/box; Ball: disc/sphere
+  Shape shape = Shape::Box;
+  Vec3 min = {0, 0, 0}, max = {0, 0, 0};  ///< Box corners
+  Vec3 centre = {0, 0, 0};                ///< Ball centre (a lattice node sits here)
+  double radius_m = 0.0;                  ///< Ball radius; nodes with r <= R + dx/4 are kept
+  Vec3 velocity_ms = {0, 0, 0};           ///< initial velocity of every particle
+};
+
+/// A rigid, fixed wall: one row of wall particles on the surface, dummy layers behind it.
+struct WallSpec {
+  enum class Shape { Segment, Rectangle, Box };
+  Shape shape = Shape::Segment;
+  Vec3 from = {0, 0, 0}, to = {0, 0, 0};  ///< Segment (2D) end points
+  Vec3 normal = {0, 0, 0};                ///< Segment/Rectangle: unit normal pointing into the fluid
+  Vec3 origin = {0, 0, 0};                ///< Rectangle (3D): one corner
+  Vec3 edgeU = {0, 0, 0}, edgeV = {0, 0, 0}; ///< Rectangle (3D): the two edge vectors
+  Vec3 min = {0, 0, 0}, max = {0, 0, 0};  ///< Box: inner faces of a closed container
+  /// Box faces left open, bit 2*axis (min face) or 2*axis+1 (max face), e.g. an open-top tank.
+  std::uint32_t openFaces = 0;
+  int layers = 0;                         ///< dummy layers; 0 = enough to cover the kernel support
+};
+
+/// Everything the engine needs to build and advance one scene.
+struct Settings {
+  int dimension = 2;
+  PhysicsSettings physics;
+  NumericsSettings numerics;
+  TimeSettings time;
+  DomainSettings domain;
+  std::vector<FluidBlock> fluids;
+  std::vector<WallSpec> walls;
+};
+
+}  // namespace sph

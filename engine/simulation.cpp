@@ -1,0 +1,213 @@
+#include "engine/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/passes/continuity.hpp"
+#include "engine/passes/energy.hpp"
+#include "engine/passes/equation_of_state.hpp"
+#include "engine/passes/momentum.hpp"
+#include "engine/passes/velocity_gradient.hpp"
+#include "engine/passes/wall_pressure.hpp"
+#include "kernels/artificial_viscosity.hpp"
+#include "kernels/cubic_spline.hpp"
+#include "kernels/wendland_c2.hpp"
+
+namespace sph {
+
+namespace {
+
+/// Accumulates the wall-clock time of one scope into a PassTimes member.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& sink) : sink_(sink), start_(omp_get_wtime()) {}
+  ~ScopedTimer() { sink_ += omp_get_wtime() - start_; }
+
+ private:
+  double& sink_;
+  double start_;
+};
+
+/// The cell grid must hold the domain box and every wall/dummy particle (which may lie outside it).
+template <int D>
+std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleStore<D>& s,
+                                                                const Settings& settings) {
+  std::array<double, D> lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo[d] = settings.domain.min[d];
+    hi[d] = settings.domain.max[d];
+    for (Eigen::Index i = s.wallBegin(); i < s.size(); ++i) {
+      lo[d] = std::min(lo[d], s.x[d][i]);
+      hi[d] = std::max(hi[d], s.x[d][i]);
+    }
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+template <int D>
+Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store)
+    : settings_(settings),
+      scheme_(resolveScheme(settings, store.nWall > 0)),
+      store_(std::move(store)),
+      h_(settings.numerics.smoothingRatio * settings.numerics.spacing_m),
+      eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma) {
+  if (scheme_.stress) store_.activate(Field::Stress);
+  if (scheme_.energy) {
+    store_.activate(Field::Energy);
+    store_.activate(Field::EnergyRate);
+  }
+  const auto [lo, hi] = gridBox(store_, settings_);
+  cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_);
+  switch (scheme_.kernel) {
+    case KernelType::CubicSpline: chooseForces(kernels::CubicSpline<D>(h_)); break;
+    case KernelType::WendlandC2: chooseForces(kernels::WendlandC2<D>(h_)); break;
+  }
+  computeDerivatives();
+}
+
+template <int D>
+template <class Kernel>
+void Simulation<D>::chooseForces(const Kernel& kernel) {
+  const PhysicsSettings& ph = settings_.physics;
+  const kernels::MonaghanViscosity av{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_};
+  // One dispatch per run over the compile-time policies; nothing is decided inside the loops.
+  const int key = (scheme_.artificialViscosity ? 1 : 0) + (scheme_.stress ? 2 : 0);
+  switch (key) {
+    case 0: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::NoArtificialViscosity, false>(kernel, {}); }; break;
+    case 1: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::MonaghanViscosity, false>(kernel, av); }; break;
+    case 2: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::NoArtificialViscosity, true>(kernel, {}); }; break;
+    default: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::MonaghanViscosity, true>(kernel, av); }; break;
+  }
+}
+
+template <int D>
+template <class Kernel, class Visc, bool kStress>
+void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc) {
+  const Vec3& g = settings_.physics.gravity_ms2;
+  {
+    ScopedTimer t(times_.equationOfState);
+    equationOfStatePass(store_, eos_);
+  }
+  if (scheme_.walls) {
+    ScopedTimer t(times_.wallPressure);
+    wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure);
+  }
+  if constexpr (kStress) {
+    ScopedTimer t(times_.velocityGradient);
+    velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+  }
+  {
+    ScopedTimer t(times_.continuity);
+    continuityPass(store_, *cells_, kernel);
+  }
+  {
+    ScopedTimer t(times_.momentum);
+    momentumPass<D, kStress>(store_, *cells_, kernel, visc, g);
+  }
+  if (scheme_.energy) {
+    ScopedTimer t(times_.energy);
+    energyPass<D, kStress>(store_, *cells_, kernel, visc);
+  }
+}
+
+template <int D>
+void Simulation<D>::computeDerivatives() {
+  {
+    ScopedTimer t(times_.cellList);
+    // Keep fluid particles in cell order so neighbours are near in memory; the order comes from
+    // the previous build, which is still nearly right after a few steps.
+    if (steps_ > 0 && steps_ % kReorderInterval == 0) {
+      std::vector<Eigen::Index> order;
+      order.reserve(static_cast<std::size_t>(store_.nFluid));
+      for (std::int32_t j : cells_->sorted())
+        if (j < store_.nFluid) order.push_back(j);
+      if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) store_.permuteFluid(order);
+    }
+    cells_->build(store_);
+  }
+  forces_(*this);
+}
+
+template <int D>
+double Simulation<D>::nextStep() const {
+  if (settings_.time.fixedStep_s) return *settings_.time.fixedStep_s;
+  return settings_.time.autoSafety * limits().min();
+}
+
+template <int D>
+std::vector<std::int64_t> Simulation<D>::advance(double dt) {
+  ParticleStore<D>& s = store_;
+  const Eigen::Index n = s.nFluid;
+  const double half = 0.5 * dt;
+  const bool energy = scheme_.energy;
+  {
+    ScopedTimer t(times_.integrate);
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (int d = 0; d < D; ++d) {
+        const double a = s.dvdt[d][i];
+        const double vHalf = s.v[d][i] + half * a;
+        s.v[d][i] = vHalf;
+        s.x[d][i] += dt * vHalf;
+        s.vPred[d][i] = vHalf + half * a;
+      }
+      const double rhoHalf = s.rho[i] + half * s.drhodt[i];
+      s.rho[i] = rhoHalf;
+      s.rhoPred[i] = rhoHalf + half * s.drhodt[i];
+      if (energy) s.e[i] += half * s.dedt[i];
+    }
+  }
+  std::vector<std::int64_t> dropped = handleEscapees();
+  computeDerivatives();
+  {
+    ScopedTimer t(times_.integrate);
+    const Eigen::Index m = s.nFluid;
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index i = 0; i < m; ++i) {
+      for (int d = 0; d < D; ++d) s.v[d][i] += half * s.dvdt[d][i];
+      s.rho[i] += half * s.drhodt[i];
+      if (energy) s.e[i] += half * s.dedt[i];
+    }
+  }
+  time_s_ += dt;
+  ++steps_;
+  return dropped;
+}
+
+template <int D>
+std::vector<std::int64_t> Simulation<D>::handleEscapees() {
+  ParticleStore<D>& s = store_;
+  std::vector<Eigen::Index> out;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
+    bool inside = true;
+    for (int d = 0; d < D; ++d) {
+      const double xd = s.x[d][i];
+      // Written so that NaN counts as outside.
+      if (!(xd >= settings_.domain.min[d] && xd <= settings_.domain.max[d])) inside = false;
+    }
+    if (!inside) out.push_back(i);
+  }
+  if (out.empty()) return {};
+  std::vector<std::int64_t> ids;
+  for (Eigen::Index i : out) ids.push_back(s.id[static_cast<std::size_t>(i)]);
+  if (settings_.domain.onExit == ExitPolicy::Error) {
+    std::string list;
+    for (std::size_t k = 0; k < ids.size() && k < 10; ++k) list += (k ? ", " : "") + std::to_string(ids[k]);
+    if (ids.size() > 10) list += ", ...";
+    throw DomainExitError(std::to_string(ids.size()) + " fluid particle(s) left the domain box at t = " +
+                              std::to_string(time_s_) + " s (ids " + list +
+                              "); domain.on_exit = \"error\"",
+                          ids);
+  }
+  s.removeFluid(out);
+  return ids;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph

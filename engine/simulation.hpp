@@ -1,0 +1,95 @@
+#pragma once
+/// @file simulation.hpp
+/// @brief Advances a scene in time: kick-drift-kick leapfrog with one force evaluation a step.
+///
+/// Scheme (velocity Verlet; the hydrodynamic forces see a predicted velocity and density, as in
+/// GADGET-2, Springel 2005, because viscosity and continuity depend on v):
+///   v_{n+1/2} = v_n + dt/2 a_n,     rho_{n+1/2} = rho_n + dt/2 (drho/dt)_n,   (e likewise)
+///   x_{n+1}   = x_n + dt v_{n+1/2}
+///   v*_{n+1}  = v_{n+1/2} + dt/2 a_n, rho* likewise          (what the passes see)
+///   a_{n+1}, (drho/dt)_{n+1} = passes(x_{n+1}, v*, rho*)
+///   v_{n+1}   = v_{n+1/2} + dt/2 a_{n+1}, rho_{n+1} likewise
+/// Symplectic and time-reversible for the conservative (pressure) part, second order overall,
+/// and it needs one neighbour sweep per pass per step, half of a predictor-corrector.
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+#include "engine/particle_store.hpp"
+#include "engine/scheme.hpp"
+#include "engine/settings.hpp"
+#include "engine/time_step.hpp"
+#include "kernels/tait.hpp"
+
+namespace sph {
+
+/// Fluid particles left the domain box and the case says stop.
+class DomainExitError : public std::runtime_error {
+ public:
+  DomainExitError(const std::string& what, std::vector<std::int64_t> ids)
+      : std::runtime_error(what), ids_(std::move(ids)) {}
+  const std::vector<std::int64_t>& ids() const { return ids_; }
+
+ private:
+  std::vector<std::int64_t> ids_;
+};
+
+/// Seconds spent in each pass so far (wall clock).
+struct PassTimes {
+  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0,
+         continuity = 0, momentum = 0, energy = 0, integrate = 0;
+};
+
+template <int D>
+class Simulation {
+ public:
+  /// Takes the scene's particles; computes the derivatives of the initial state.
+  Simulation(const Settings& settings, ParticleStore<D> store);
+
+  const ParticleStore<D>& store() const { return store_; }
+  const Settings& settings() const { return settings_; }
+  const Scheme& scheme() const { return scheme_; }
+  double time() const { return time_s_; }
+  long steps() const { return steps_; }
+  double smoothingLength() const { return h_; }
+  const PassTimes& passTimes() const { return times_; }
+
+  /// Stability limits of the current state.
+  StepLimits limits() const { return stepLimits(store_, settings_); }
+  /// The step the next advance() will take: the fixed one, or safety x the current limit.
+  double nextStep() const;
+
+  /// Advance one step of `dt` seconds. Fluid particles that leave the domain are dropped
+  /// (their ids returned) or, under ExitPolicy::Error, a DomainExitError is thrown after the
+  /// step, with the state left as it was when they left.
+  std::vector<std::int64_t> advance(double dt);
+
+ private:
+  void computeDerivatives();
+  std::vector<std::int64_t> handleEscapees();
+
+  Settings settings_;
+  Scheme scheme_;
+  ParticleStore<D> store_;
+  double h_;
+  kernels::Tait eos_;
+  std::unique_ptr<CellList<D>> cells_;
+  /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
+  std::function<void(Simulation&)> forces_;
+  template <class Kernel, class Visc, bool kStress>
+  void runForces(const Kernel& kernel, const Visc& visc);
+  template <class Kernel>
+  void chooseForces(const Kernel& kernel);
+
+  double time_s_ = 0.0;
+  long steps_ = 0;
+  PassTimes times_;
+  static constexpr long kReorderInterval = 50;  ///< steps between cell-order permutations
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace sph

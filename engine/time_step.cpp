@@ -1,0 +1,51 @@
+#include "engine/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sph {
+
+double StepLimits::min() const { return std::min({cfl_s, viscous_s, force_s}); }
+
+const char* StepLimits::binding() const {
+  const double m = min();
+  if (m == viscous_s) return "viscous";
+  if (m == force_s) return "force";
+  return "cfl";
+}
+
+std::string StepLimits::describe() const {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "cfl %.3g s, viscous %.3g s, force %.3g s (binding: %s)", cfl_s,
+                viscous_s, force_s, binding());
+  return buf;
+}
+
+template <int D>
+StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
+  const double h = settings.numerics.smoothingRatio * settings.numerics.spacing_m;
+  double v2max = 0.0, a2max = 0.0;
+  const Eigen::Index n = s.nFluid;
+#pragma omp parallel for schedule(static) reduction(max : v2max, a2max)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double v2 = 0.0, a2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      v2 += s.v[d][i] * s.v[d][i];
+      a2 += s.dvdt[d][i] * s.dvdt[d][i];
+    }
+    v2max = std::max(v2max, v2);
+    a2max = std::max(a2max, a2);
+  }
+  StepLimits lim;
+  lim.cfl_s = 0.25 * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
+  const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;
+  if (nu > 0.0) lim.viscous_s = 0.125 * h * h / nu;
+  if (a2max > 0.0) lim.force_s = 0.25 * std::sqrt(h / std::sqrt(a2max));
+  return lim;
+}
+
+template StepLimits stepLimits<2>(const ParticleStore<2>&, const Settings&);
+template StepLimits stepLimits<3>(const ParticleStore<3>&, const Settings&);
+
+}  // namespace sph

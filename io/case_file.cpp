@@ -1,0 +1,1042 @@
+/// @file case_file.cpp
+/// @brief TOML case file -> overrides -> whole-case validation -> sph::Settings.
+/// Every check adds to one problem list; nothing stops at the first error, so the user can fix
+/// the whole file in one go (style guide section 7). cases/README.md documents each key.
+#include "io/case_file.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+namespace sph::io {
+
+namespace {
+
+using Problems = std::vector<std::string>;
+
+constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+
+// ---------------------------------------------------------------------------------------------
+// Formatting values the way they appear in the file.
+
+std::string formatDouble(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::string s = fmt::format("{}", v);  // shortest text that reads back to the same double
+  // A float written as 1.0 must not look like the integer 1.
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+/// Another key's value quoted in a rule (shortest exact text), e.g. "time.end = 0.12 s".
+std::string plain(double v) { return fmt::format("{}", v); }
+
+/// A value computed here (differences, bounds): round-off digits would only distract.
+std::string rounded(double v) { return fmt::format("{:.6g}", v); }
+
+std::string tomlQuoted(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string formatNode(const toml::node& n) {
+  if (const auto* s = n.as_string()) return tomlQuoted(s->get());
+  if (const auto* i = n.as_integer()) return fmt::format("{}", i->get());
+  if (const auto* f = n.as_floating_point()) return formatDouble(f->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      out += (k ? ", " : "") + formatNode(*a->get(k));
+    }
+    return out + "]";
+  }
+  if (const auto* t = n.as_table()) {
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [key, value] : *t) {
+      out += fmt::format("{} {} = {}", first ? "" : ",", key.str(), formatNode(value));
+      first = false;
+    }
+    return out + (first ? "}" : " }");
+  }
+  std::ostringstream os;  // dates and times: toml++ prints them as TOML
+  os << toml::node_view<const toml::node>{&n};
+  return os.str();
+}
+
+std::string withUnit(std::string value, std::string_view unit) {
+  return unit.empty() ? value : fmt::format("{} {}", value, unit);
+}
+
+/// " (m)" after a type rule, or nothing for a dimensionless key.
+std::string unitNote(std::string_view unit) {
+  return unit.empty() ? std::string{} : fmt::format(" ({})", unit);
+}
+
+std::string formatVec(const Vec3& v, int dim, bool computed = false) {
+  std::string out = "[";
+  for (int a = 0; a < dim; ++a) out += (a ? ", " : "") + (computed ? rounded(v[a]) : plain(v[a]));
+  return out + "]";
+}
+
+// Tables and [[arrays of tables]] are too long to echo in a one-line message.
+bool echoable(const toml::node& n) {
+  if (n.is_table()) return false;
+  if (const auto* a = n.as_array()) return !(a->size() > 0 && a->is_array_of_tables());
+  return true;
+}
+
+// Optimal string alignment distance: a swapped letter pair counts as one typo.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Small vector helpers (2D vectors carry a zero third component, so 3D formulas serve both).
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+constexpr double kPerpendicularTolerance = 1e-6;  // |cos| between the vectors, relative
+
+bool perpendicular(const Vec3& a, const Vec3& b) {
+  return std::abs(dot(a, b)) <= kPerpendicularTolerance * norm(a) * norm(b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading one table.
+
+enum class Need { Required, Optional };
+
+/// A range rule on a number: the test and the text the user sees when it fails.
+struct Rule {
+  std::function<bool(double)> ok;
+  std::string text;
+};
+
+const Rule kPositive{[](double v) { return v > 0; }, "must be > 0"};
+const Rule kNonNegative{[](double v) { return v >= 0; }, "must be >= 0"};
+const Rule kAnyNumber{[](double) { return true; }, ""};
+
+/// One TOML table being read. It remembers which keys were asked for, so the leftovers can be
+/// reported as unknown, and it formats every problem as "path = value unit: rule".
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string path, Problems& problems)
+      : table_(table), path_(std::move(path)), problems_(problems) {}
+
+  std::string keyPath(std::string_view key) const {
+    return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
+  }
+  const std::string& path() const { return path_; }
+  bool has(std::string_view key) const { return table_.contains(key); }
+
+  /// The node under `key` (nullptr if absent); the key counts as known from now on.
+  const toml::node* get(std::string_view key) {
+    claim(key);
+    return table_.get(key);
+  }
+  void claim(std::string_view key) { known_.emplace_back(key); }
+
+  /// "path = value unit: rule", or "path: rule" when the key is absent or is a table.
+  void fail(std::string_view key, std::string_view unit, std::string_view rule) {
+    const toml::node* n = table_.get(key);
+    if (n && echoable(*n)) {
+      problems_.push_back(
+          fmt::format("{} = {}: {}", keyPath(key), withUnit(formatNode(*n), unit), rule));
+    } else {
+      problems_.push_back(fmt::format("{}: {}", keyPath(key), rule));
+    }
+  }
+  void missing(std::string_view key, std::string_view what) {
+    problems_.push_back(fmt::format("{}: required key is missing ({})", keyPath(key), what));
+  }
+
+  std::optional<double> number(std::string_view key, std::string_view unit, Need need,
+                               const Rule& rule = kAnyNumber) {
+    const toml::node* n = get(key);
+    if (!n) {
+      if (need == Need::Required) {
+        missing(key, unit.empty() ? std::string("a number")
+                                  : fmt::format("a number in {}", unit));
+      }
+      return std::nullopt;
+    }
+    const auto v = asNumber(*n);
+    if (!v) {
+      fail(key, "", fmt::format("must be a number{}", unitNote(unit)));
+      return std::nullopt;
+    }
+    if (!std::isfinite(*v)) {
+      fail(key, "", fmt::format("must be a finite number{}", unitNote(unit)));
+      return std::nullopt;
+    }
+    if (!rule.ok(*v)) {
+      fail(key, unit, rule.text);
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  /// `what` names the expected value in the missing/type messages, e.g. "an integer >= 0".
+  std::optional<std::int64_t> integer(std::string_view key, Need need, std::string_view what) {
+    const toml::node* n = get(key);
+    if (!n) {
+      if (need == Need::Required) missing(key, what);
+      return std::nullopt;
+    }
+    if (const auto* i = n->as_integer()) return i->get();
+    fail(key, "", fmt::format("must be {}", what));
+    return std::nullopt;
+  }
+
+  std::optional<bool> boolean(std::string_view key) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    if (const auto* b = n->as_boolean()) return b->get();
+    fail(key, "", "must be true or false");
+    return std::nullopt;
+  }
+
+  std::optional<std::string> string(std::string_view key, Need need) {
+    const toml::node* n = get(key);
+    if (!n) {
+      if (need == Need::Required) missing(key, "a string");
+      return std::nullopt;
+    }
+    if (const auto* s = n->as_string()) return s->get();
+    fail(key, "", "must be a string");
+    return std::nullopt;
+  }
+
+  /// An array of `dim` numbers; with the dimension unknown (already reported), 2 or 3 pass.
+  /// Components beyond the dimension are zero.
+  std::optional<Vec3> vector(std::string_view key, std::string_view unit, std::optional<int> dim,
+                             Need need) {
+    const toml::node* n = get(key);
+    const std::string count = dim ? fmt::format("{}", *dim) : std::string("2 or 3");
+    if (!n) {
+      if (need == Need::Required) {
+        missing(key, unit.empty() ? fmt::format("an array of {} numbers", count)
+                                  : fmt::format("an array of {} numbers in {}", count, unit));
+      }
+      return std::nullopt;
+    }
+    const auto* a = n->as_array();
+    bool numeric = a != nullptr;
+    if (a) {
+      for (const auto& e : *a) numeric = numeric && asNumber(e).has_value();
+    }
+    if (!numeric) {
+      fail(key, "", fmt::format("must be an array of {} numbers{}", count, unitNote(unit)));
+      return std::nullopt;
+    }
+    const std::size_t size = a->size();
+    if (dim && size != static_cast<std::size_t>(*dim)) {
+      fail(key, unit,
+           fmt::format("must have {} components, one per axis, since case.dimension = {} "
+                       "(it has {})",
+                       *dim, *dim, size));
+      return std::nullopt;
+    }
+    if (!dim && (size < 2 || size > 3)) {
+      fail(key, unit, "must be an array of 2 or 3 numbers");
+      return std::nullopt;
+    }
+    Vec3 v{0.0, 0.0, 0.0};
+    for (std::size_t k = 0; k < size; ++k) v[k] = *asNumber(*a->get(k));
+    if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
+      fail(key, "", fmt::format("must contain finite numbers{}", unitNote(unit)));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  /// An enum given by name; numbers and unlisted names are rejected alike.
+  template <class E>
+  std::optional<E> choice(std::string_view key,
+                          const std::vector<std::pair<std::string_view, E>>& names, Need need) {
+    const toml::node* n = get(key);
+    std::string list;
+    for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + tomlQuoted(name);
+    if (!n) {
+      if (need == Need::Required) missing(key, "one of " + list);
+      return std::nullopt;
+    }
+    if (const auto* s = n->as_string()) {
+      for (const auto& [name, value] : names) {
+        if (s->get() == name) return value;
+      }
+    }
+    fail(key, "", "must be one of " + list);
+    return std::nullopt;
+  }
+
+  /// Reports every key nobody asked for, suggesting the nearest known key for a likely typo.
+  void reportUnknown() {
+    for (const auto& [key, value] : table_) {
+      const std::string_view k = key.str();
+      if (std::find(known_.begin(), known_.end(), k) != known_.end()) continue;
+      const bool section = path_.empty() && (value.is_table() || value.is_array_of_tables());
+      std::string text = fmt::format("{}: unknown {}", keyPath(k), section ? "section" : "key");
+      std::string best;
+      std::size_t bestDistance = 3;  // suggest only for one or two typos
+      for (const auto& candidate : known_) {
+        const std::size_t d = editDistance(k, candidate);
+        if (d < bestDistance && d < k.size()) {
+          bestDistance = d;
+          best = candidate;
+        }
+      }
+      if (!best.empty()) text += fmt::format(" (did you mean \"{}\"?)", best);
+      problems_.push_back(std::move(text));
+    }
+  }
+
+  static std::optional<double> asNumber(const toml::node& n) {
+    if (const auto* f = n.as_floating_point()) return f->get();
+    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+    return std::nullopt;
+  }
+
+ private:
+  const toml::table& table_;
+  std::string path_;
+  Problems& problems_;
+  std::vector<std::string> known_;
+};
+
+Rule inClosedRange(double lo, double hi) {
+  return {[lo, hi](double v) { return v >= lo && v <= hi; },
+          fmt::format("must be in [{}, {}]", formatDouble(lo), formatDouble(hi))};
+}
+
+/// The keys valid for one shape of a [[fluid]] or [[wall]] entry.
+struct ShapeKeys {
+  std::string_view shapeName;
+  std::vector<std::string_view> keys;
+};
+
+/// Reports keys that belong to another shape (e.g. radius on a box) with a clearer message than
+/// "unknown key", and claims them so reportUnknown() does not repeat them.
+void rejectForeignKeys(TableReader& r, const std::vector<std::string_view>& allKeys,
+                       const std::optional<ShapeKeys>& shape) {
+  for (const auto key : allKeys) {
+    if (!shape) {
+      r.claim(key);  // shape itself is broken (reported); do not pile on
+      continue;
+    }
+    if (std::find(shape->keys.begin(), shape->keys.end(), key) != shape->keys.end()) continue;
+    r.claim(key);
+    if (!r.has(key)) continue;
+    std::string list;
+    for (const auto k : shape->keys) list += (list.empty() ? "" : ", ") + std::string(k);
+    r.fail(key, "",
+           fmt::format("not a key of shape \"{}\" (its keys: {})", shape->shapeName, list));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole case.
+
+/// Reads and checks every section into `out`, appending one line per problem.
+class CaseValidator {
+ public:
+  CaseValidator(CaseFile& out, Problems& problems) : out_(out), problems_(problems) {}
+
+  void run(const toml::table& root) {
+    TableReader r(root, "", problems_);
+    // Order matters: dimension, spacing, time and domain feed the later cross-checks.
+    readCase(section(r, "case"));
+    readPhysics(section(r, "physics"));
+    readNumerics(section(r, "numerics"));
+    readTime(section(r, "time"));
+    readDomain(section(r, "domain"));
+    readOutput(section(r, "output"));
+    readBoundary(section(r, "boundary"));
+    readFluids(r);
+    readWalls(r);
+    r.reportUnknown();
+  }
+
+ private:
+  Settings& settings() { return out_.settings; }
+
+  /// A top-level section; an absent or broken one reads as empty so its keys still get checked.
+  const toml::table& section(TableReader& root, std::string_view name) {
+    static const toml::table kEmpty;
+    const toml::node* n = root.get(name);
+    if (!n) return kEmpty;
+    if (const auto* t = n->as_table()) return *t;
+    root.fail(name, "", fmt::format("must be a table, written [{}]", name));
+    return kEmpty;
+  }
+
+  void readCase(const toml::table& t) {
+    TableReader r(t, "case", problems_);
+    if (auto name = r.string("name", Need::Required)) {
+      const bool ok = !name->empty() && std::all_of(name->begin(), name->end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               c == '_' || c == '-';
+      });
+      if (ok) {
+        out_.name = *name;
+      } else {
+        r.fail("name", "",
+               "must be non-empty and use only letters, digits, _ and - (it names output files)");
+      }
+    }
+    if (auto d = r.integer("dimension", Need::Required, "the integer 2 or 3")) {
+      if (*d == 2 || *d == 3) {
+        dim_ = static_cast<int>(*d);
+        settings().dimension = *dim_;
+      } else {
+        r.fail("dimension", "", "must be 2 or 3");
+      }
+    }
+    if (auto v = r.number("reference_time", "s", Need::Optional, kPositive)) {
+      out_.referenceTime_s = *v;
+    }
+    if (auto v = r.number("reference_length", "m", Need::Optional, kPositive)) {
+      out_.referenceLength_m = *v;
+    }
+    r.reportUnknown();
+  }
+
+  void readPhysics(const toml::table& t) {
+    TableReader r(t, "physics", problems_);
+    PhysicsSettings& p = settings().physics;
+    if (auto v = r.number("density", "kg/m^3", Need::Required, kPositive)) p.density_kgm3 = *v;
+    if (auto v = r.number("sound_speed", "m/s", Need::Required, kPositive)) p.soundSpeed_ms = *v;
+    p.gamma = r.number("gamma", "", Need::Optional, kPositive).value_or(7.0);
+    p.viscosity_Pas = r.number("viscosity", "Pa s", Need::Optional, kNonNegative).value_or(0.0);
+    p.gravity_ms2 = r.vector("gravity", "m/s^2", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
+    p.avAlpha = r.number("av_alpha", "", Need::Optional, kNonNegative).value_or(0.0);
+    p.avBeta = r.number("av_beta", "", Need::Optional, kNonNegative).value_or(0.0);
+    p.computeEnergy = r.boolean("energy").value_or(true);
+    r.reportUnknown();
+  }
+
+  void readNumerics(const toml::table& t) {
+    TableReader r(t, "numerics", problems_);
+    NumericsSettings& n = settings().numerics;
+    spacing_ = r.number("spacing", "m", Need::Required, kPositive);
+    if (spacing_) n.spacing_m = *spacing_;
+    n.kernel = r.choice<KernelType>("kernel",
+                                    {{"cubic_spline", KernelType::CubicSpline},
+                                     {"wendland_c2", KernelType::WendlandC2}},
+                                    Need::Optional)
+                   .value_or(KernelType::CubicSpline);
+    n.smoothingRatio =
+        r.number("smoothing_ratio", "", Need::Optional, inClosedRange(1.0, 2.5)).value_or(1.3);
+    r.reportUnknown();
+  }
+
+  void readTime(const toml::table& t) {
+    TableReader r(t, "time", problems_);
+    TimeSettings& ts = settings().time;
+    end_ = r.number("end", "s", Need::Required, kPositive);
+    if (end_) ts.end_s = *end_;
+
+    bool dtBroken = false;
+    if (const toml::node* dt = r.get("dt")) {
+      const auto* s = dt->as_string();
+      const auto v = TableReader::asNumber(*dt);
+      if (s && s->get() == "auto") {
+        ts.fixedStep_s.reset();
+      } else if (v && std::isfinite(*v) && *v > 0) {
+        ts.fixedStep_s = *v;
+      } else {
+        dtBroken = true;
+        r.fail("dt", v ? "s" : "",
+               v ? "must be \"auto\" or a number > 0" : "must be \"auto\" or a number > 0 (s)");
+      }
+    }
+    const Rule safetyRule{[](double v) { return v > 0 && v <= 1; }, "must be in (0, 1]"};
+    if (auto v = r.number("dt_safety", "", Need::Optional, safetyRule)) ts.autoSafety = *v;
+    if (r.has("dt_safety") && ts.fixedStep_s && !dtBroken) {
+      r.fail("dt_safety", "",
+             fmt::format("only applies with time.dt = \"auto\", but time.dt = {} s",
+                         plain(*ts.fixedStep_s)));
+    }
+    ts.allowUnstable = r.boolean("allow_unstable").value_or(false);
+    r.reportUnknown();
+  }
+
+  /// Both corners present and min < max along every axis of the case's dimension.
+  bool ordered(TableReader& r, const std::optional<Vec3>& mn, const std::optional<Vec3>& mx,
+               std::string_view unit) {
+    if (!mn || !mx || !dim_) return false;
+    std::string axes;
+    for (int a = 0; a < *dim_; ++a) {
+      if (!((*mn)[a] < (*mx)[a])) axes += (axes.empty() ? "" : ", ") + std::string(kAxisNames[a]);
+    }
+    if (axes.empty()) return true;
+    r.fail("min", unit,
+           fmt::format("must be < {} = {} {} in every component (fails along {})",
+                       r.keyPath("max"), formatVec(*mx, *dim_), unit, axes));
+    return false;
+  }
+
+  void readDomain(const toml::table& t) {
+    TableReader r(t, "domain", problems_);
+    DomainSettings& d = settings().domain;
+    const auto mn = r.vector("min", "m", dim_, Need::Required);
+    const auto mx = r.vector("max", "m", dim_, Need::Required);
+    if (mn) d.min = *mn;
+    if (mx) d.max = *mx;
+    domainOk_ = ordered(r, mn, mx, "m");
+    d.onExit = r.choice<ExitPolicy>("on_exit",
+                                    {{"drop", ExitPolicy::Drop}, {"error", ExitPolicy::Error}},
+                                    Need::Optional)
+                   .value_or(ExitPolicy::Error);
+    r.reportUnknown();
+  }
+
+  void readOutput(const toml::table& t) {
+    TableReader r(t, "output", problems_);
+    OutputSettings& o = out_.output;
+    const auto interval = r.number("interval", "s", Need::Required, kPositive);
+    if (interval) {
+      o.interval_s = *interval;
+      if (end_ && *interval > *end_) {
+        r.fail("interval", "s",
+               fmt::format("must be <= time.end = {} s", plain(*end_)));
+      }
+    }
+    if (auto v = r.number("sample_interval", "s", Need::Optional, kPositive)) {
+      o.sampleInterval_s = *v;
+      if (interval && *v > *interval) {
+        r.fail("sample_interval", "s",
+               fmt::format("must be <= output.interval = {} s", plain(*interval)));
+      }
+    } else if (interval) {
+      o.sampleInterval_s = *interval / 10.0;
+    }
+    r.reportUnknown();
+  }
+
+  void readBoundary(const toml::table& t) {
+    TableReader r(t, "boundary", problems_);
+    settings().physics.clampWallPressure = r.boolean("clamp_negative_pressure").value_or(false);
+    r.reportUnknown();
+  }
+
+  /// The entries of an optional/required [[name]] array; a malformed one is reported.
+  std::vector<const toml::table*> entries(TableReader& root, std::string_view name,
+                                          Need need) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = root.get(name);
+    const auto* a = n ? n->as_array() : nullptr;
+    if (n && !a) {
+      root.fail(name, "", fmt::format("must be an array of tables, written [[{}]]", name));
+      return out;
+    }
+    if (!a || a->empty()) {
+      if (need == Need::Required) {
+        problems_.push_back(
+            fmt::format("{}: at least one [[{}]] block is required", name, name));
+      }
+      return out;
+    }
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      if (const auto* t = e.as_table()) {
+        out.push_back(t);
+      } else {
+        problems_.push_back(fmt::format("{}[{}] = {}: must be a table, written [[{}]]", name, i,
+                                        formatNode(e), name));
+        out.push_back(nullptr);  // keep indices aligned with the file
+      }
+    }
+    return out;
+  }
+
+  void readFluids(TableReader& root) {
+    const auto tables = entries(root, "fluid", Need::Required);
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      if (tables[i]) readFluid(*tables[i], i);
+    }
+  }
+
+  void readFluid(const toml::table& t, std::size_t i) {
+    enum class Kind { Box, Disc, Sphere };
+    TableReader r(t, fmt::format("fluid[{}]", i), problems_);
+    const auto kind = r.choice<Kind>(
+        "shape", {{"box", Kind::Box}, {"disc", Kind::Disc}, {"sphere", Kind::Sphere}},
+        Need::Required);
+    FluidBlock b;
+    b.velocity_ms = r.vector("velocity", "m/s", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
+
+    bool geometryOk = false;
+    Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // bounding box
+    std::optional<ShapeKeys> keys;
+    if (kind == Kind::Box) {
+      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity"}};
+      b.shape = FluidBlock::Shape::Box;
+      const auto mn = r.vector("min", "m", dim_, Need::Required);
+      const auto mx = r.vector("max", "m", dim_, Need::Required);
+      if (mn) b.min = *mn;
+      if (mx) b.max = *mx;
+      if (ordered(r, mn, mx, "m")) {
+        geometryOk = true;
+        lo = *mn;
+        hi = *mx;
+      }
+    } else if (kind) {
+      const bool disc = *kind == Kind::Disc;
+      keys = ShapeKeys{disc ? "disc" : "sphere", {"shape", "centre", "radius", "velocity"}};
+      bool dimOk = true;
+      if (dim_ && disc && *dim_ != 2) {
+        r.fail("shape", "",
+               fmt::format("a disc needs case.dimension = 2, but it is {}; use \"sphere\"", *dim_));
+        dimOk = false;
+      } else if (dim_ && !disc && *dim_ != 3) {
+        r.fail("shape", "",
+               fmt::format("a sphere needs case.dimension = 3, but it is {}; use \"disc\"", *dim_));
+        dimOk = false;
+      }
+      b.shape = FluidBlock::Shape::Ball;
+      const auto c = r.vector("centre", "m", dim_, Need::Required);
+      const auto radius = r.number("radius", "m", Need::Required, kPositive);
+      if (c) b.centre = *c;
+      if (radius) b.radius_m = *radius;
+      if (c && radius && dimOk && dim_) {
+        geometryOk = true;
+        for (int a = 0; a < *dim_; ++a) {
+          lo[a] = (*c)[a] - *radius;
+          hi[a] = (*c)[a] + *radius;
+        }
+      }
+    }
+    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity"}, keys);
+    r.reportUnknown();
+
+    if (geometryOk) {
+      checkInsideDomain(r.path(), lo, hi);
+      if (spacing_) checkHasParticles(r, kind == Kind::Box, lo, hi, b.radius_m);
+    }
+    settings().fluids.push_back(b);
+  }
+
+  void checkInsideDomain(const std::string& path, const Vec3& lo, const Vec3& hi) {
+    if (!domainOk_ || !dim_) return;
+    const DomainSettings& d = settings().domain;
+    bool inside = true;
+    for (int a = 0; a < *dim_; ++a) {
+      // Touching the domain face is fine; allow round-off in "centre - radius".
+      const double tol = 1e-9 * (d.max[a] - d.min[a]);
+      inside = inside && lo[a] >= d.min[a] - tol && hi[a] <= d.max[a] + tol;
+    }
+    if (inside) return;
+    problems_.push_back(fmt::format(
+        "{}: lies outside the domain: its bounding box {} .. {} m is not within "
+        "domain.min = {} m .. domain.max = {} m",
+        path, formatVec(lo, *dim_, true), formatVec(hi, *dim_, true), formatVec(d.min, *dim_),
+        formatVec(d.max, *dim_)));
+  }
+
+  void checkHasParticles(TableReader& r, bool box, const Vec3& lo, const Vec3& hi,
+                         double radius) {
+    const double dx = *spacing_;
+    constexpr double kSlack = 1.0 - 1e-9;  // a width of exactly one spacing is fine
+    if (box) {
+      std::string axes;
+      for (int a = 0; a < *dim_; ++a) {
+        if (hi[a] - lo[a] < dx * kSlack) {
+          axes += fmt::format("{}{} ({} m)", axes.empty() ? "" : ", ", kAxisNames[a],
+                              rounded(hi[a] - lo[a]));
+        }
+      }
+      if (!axes.empty()) {
+        r.fail("max", "m",
+               fmt::format("max - min is less than numerics.spacing = {} m along {}, so the "
+                           "block has no particles",
+                           plain(dx), axes));
+      }
+    } else if (radius < 0.5 * dx * kSlack) {
+      r.fail("radius", "m",
+             fmt::format("must be >= numerics.spacing / 2 = {} m (numerics.spacing = {} m), "
+                         "or the block has no particles",
+                         rounded(0.5 * dx), plain(dx)));
+    }
+  }
+
+  void readWalls(TableReader& root) {
+    const auto tables = entries(root, "wall", Need::Optional);
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      if (tables[i]) readWall(*tables[i], i);
+    }
+  }
+
+  /// A direction that must be non-zero; returned unnormalised.
+  std::optional<Vec3> nonZero(TableReader& r, std::string_view key, std::string_view unit) {
+    auto v = r.vector(key, unit, dim_, Need::Required);
+    if (v && norm(*v) == 0.0) {
+      r.fail(key, unit, "must be non-zero");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  void readWall(const toml::table& t, std::size_t i) {
+    enum class Kind { Segment, Rectangle, Box };
+    TableReader r(t, fmt::format("wall[{}]", i), problems_);
+    const auto kind = r.choice<Kind>(
+        "shape",
+        {{"segment", Kind::Segment}, {"rectangle", Kind::Rectangle}, {"box", Kind::Box}},
+        Need::Required);
+    WallSpec w;
+    if (auto layers = r.integer("layers", Need::Optional, "an integer >= 0")) {
+      if (*layers < 0 || *layers > std::numeric_limits<int>::max()) {
+        r.fail("layers", "", "must be an integer >= 0 (0 = automatic)");
+      } else {
+        w.layers = static_cast<int>(*layers);
+      }
+    }
+
+    std::optional<ShapeKeys> keys;
+    if (kind == Kind::Segment) {
+      keys = ShapeKeys{"segment", {"shape", "from", "to", "normal", "layers"}};
+      w.shape = WallSpec::Shape::Segment;
+      if (dim_ && *dim_ != 2) {
+        r.fail("shape", "",
+               fmt::format("a segment needs case.dimension = 2, but it is {}; use \"rectangle\" "
+                           "or \"box\"",
+                           *dim_));
+      }
+      const auto from = r.vector("from", "m", dim_, Need::Required);
+      const auto to = r.vector("to", "m", dim_, Need::Required);
+      const auto normal = nonZero(r, "normal", "");
+      if (from) w.from = *from;
+      if (to) w.to = *to;
+      std::optional<Vec3> along;
+      if (from && to) {
+        along = sub(*to, *from);
+        if (norm(*along) == 0.0) {
+          r.fail("to", "m", fmt::format("must differ from {}", r.keyPath("from")));
+          along.reset();
+        }
+      }
+      if (normal) {
+        if (along && !perpendicular(*normal, *along)) {
+          r.fail("normal", "",
+                 fmt::format("must be perpendicular to {} - {} = {} m (within {} relative)",
+                             r.keyPath("to"), r.keyPath("from"),
+                             formatVec(*along, dim_.value_or(3), true),
+                             plain(kPerpendicularTolerance)));
+        }
+        w.normal = normalised(*normal);
+      }
+    } else if (kind == Kind::Rectangle) {
+      keys = ShapeKeys{"rectangle", {"shape", "origin", "edge_u", "edge_v", "normal", "layers"}};
+      w.shape = WallSpec::Shape::Rectangle;
+      if (dim_ && *dim_ != 3) {
+        r.fail("shape", "",
+               fmt::format("a rectangle needs case.dimension = 3, but it is {}; use \"segment\" "
+                           "or \"box\"",
+                           *dim_));
+      }
+      const auto origin = r.vector("origin", "m", dim_, Need::Required);
+      const auto u = nonZero(r, "edge_u", "m");
+      const auto v = nonZero(r, "edge_v", "m");
+      const auto normal = nonZero(r, "normal", "");
+      if (origin) w.origin = *origin;
+      if (u) w.edgeU = *u;
+      if (v) w.edgeV = *v;
+      if (normal) {
+        for (const auto& [key, edge] : {std::pair{"edge_u", u}, std::pair{"edge_v", v}}) {
+          if (edge && !perpendicular(*normal, *edge)) {
+            r.fail("normal", "",
+                   fmt::format("must be perpendicular to {} = {} m (within {} relative)",
+                               r.keyPath(key), formatVec(*edge, 3),
+                               plain(kPerpendicularTolerance)));
+          }
+        }
+        w.normal = normalised(*normal);
+      }
+      // Parallel edges span no area.
+      if (u && v && norm(cross(*u, *v)) <= kPerpendicularTolerance * norm(*u) * norm(*v)) {
+        r.fail("edge_v", "m",
+               fmt::format("must not be parallel to {}", r.keyPath("edge_u")));
+      }
+    } else if (kind == Kind::Box) {
+      keys = ShapeKeys{"box", {"shape", "min", "max", "open", "layers"}};
+      w.shape = WallSpec::Shape::Box;
+      const auto mn = r.vector("min", "m", dim_, Need::Required);
+      const auto mx = r.vector("max", "m", dim_, Need::Required);
+      if (mn) w.min = *mn;
+      if (mx) w.max = *mx;
+      ordered(r, mn, mx, "m");
+      w.openFaces = readOpenFaces(r);
+    }
+    rejectForeignKeys(r, {"shape", "from", "to", "normal", "origin", "edge_u", "edge_v", "min",
+                          "max", "open", "layers"},
+                      keys);
+    r.reportUnknown();
+    settings().walls.push_back(w);
+  }
+
+  static Vec3 normalised(const Vec3& v) {
+    const double n = norm(v);
+    return {v[0] / n, v[1] / n, v[2] / n};
+  }
+
+  /// Face names -> WallSpec::openFaces bits: 2*axis for the min face, 2*axis+1 for the max face.
+  std::uint32_t readOpenFaces(TableReader& r) {
+    static constexpr std::string_view kFaces[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+    const toml::node* n = r.get("open");
+    if (!n) return 0;
+    const int faceCount = 2 * dim_.value_or(3);
+    std::uint32_t bits = 0;
+    const auto* a = n->as_array();
+    bool ok = a != nullptr;
+    if (a) {
+      for (const auto& e : *a) {
+        const auto* s = e.as_string();
+        const auto* end = kFaces + faceCount;
+        const auto* it = s ? std::find(kFaces, end, s->get()) : end;
+        if (it == end) {
+          ok = false;
+        } else {
+          bits |= 1u << (it - kFaces);
+        }
+      }
+    }
+    if (!ok) {
+      std::string list;
+      for (int f = 0; f < faceCount; ++f) list += (f ? ", " : "") + tomlQuoted(kFaces[f]);
+      r.fail("open", "", fmt::format("must be an array of face names among {}", list));
+      return 0;
+    }
+    return bits;
+  }
+
+  CaseFile& out_;
+  Problems& problems_;
+  std::optional<int> dim_;        // empty when case.dimension is missing or broken
+  std::optional<double> spacing_; // likewise for numerics.spacing, time.end
+  std::optional<double> end_;
+  bool domainOk_ = false;         // domain.min/max present and ordered
+};
+
+// ---------------------------------------------------------------------------------------------
+// Overrides.
+
+bool isIndex(std::string_view s) {
+  return !s.empty() && s.size() <= 9 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool isBareWord(std::string_view s) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  return !s.empty() && letter(s[0]) &&
+         std::all_of(s.begin() + 1, s.end(), [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
+}
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return s.substr(first, last - first + 1);
+}
+
+std::string_view typeName(const toml::node& n) {
+  if (n.is_string()) return "a string";
+  if (n.is_integer() || n.is_floating_point()) return "a number";
+  if (n.is_boolean()) return "a boolean";
+  if (n.is_array()) return "an array";
+  return "a date/time";
+}
+
+/// Applies one "path=value" override to the parsed case. Returns the problem, if any.
+std::optional<std::string> applyOverride(toml::table& root, const std::string& text) {
+  const auto problem = [&](std::string_view what) {
+    return fmt::format("override {}: {}", tomlQuoted(text), what);  // escaped: one line each
+  };
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) return problem("must be path=value, e.g. numerics.spacing=0.001");
+  const std::string_view path = trim(std::string_view(text).substr(0, eq));
+  const std::string value(trim(std::string_view(text).substr(eq + 1)));
+  if (value.empty()) return problem("there is no value after '='");
+
+  std::vector<std::string> segments;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    segments.emplace_back(path.substr(start, dot == std::string_view::npos ? dot : dot - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  if (std::any_of(segments.begin(), segments.end(), [](const auto& s) { return s.empty(); })) {
+    return problem(fmt::format("\"{}\" is not a key path like section.key", path));
+  }
+
+  // The value is whatever TOML makes of "v = <value>"; a bare word is taken as a string so
+  // enum names need no shell quoting.
+  toml::table holder;
+  std::string parseError;
+  try {
+    holder = toml::parse(std::string_view("v = " + value));
+    if (holder.size() != 1 || !holder.contains("v")) parseError = "more than one value";
+  } catch (const toml::parse_error& e) {
+    parseError = std::string(e.description());
+  }
+  if (!parseError.empty()) {
+    if (!isBareWord(value)) {
+      return problem(fmt::format(
+          "the value is not valid TOML ({}); quote text, e.g. case.name=\"my-case\"", parseError));
+    }
+    holder = toml::table{};
+    holder.insert_or_assign("v", value);
+  }
+  toml::node& newValue = *holder.get("v");
+
+  toml::node* cur = &root;
+  std::string walked;  // the path so far, for messages
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const std::string& seg = segments[s];
+    const bool last = s + 1 == segments.size();
+    if (auto* t = cur->as_table()) {
+      if (last) {
+        newValue.visit([&](auto&& v) { t->insert_or_assign(seg, std::move(v)); });
+        return std::nullopt;
+      }
+      toml::node* next = t->get(seg);
+      if (!next) {
+        const std::string here = walked.empty() ? seg : walked + "." + seg;
+        if (isIndex(segments[s + 1])) {
+          return problem(fmt::format("{} does not exist, so it has no entry {}", here,
+                                     segments[s + 1]));
+        }
+        next = &t->insert_or_assign(seg, toml::table{}).first->second;
+      }
+      cur = next;
+      walked = walked.empty() ? seg : walked + "." + seg;
+    } else if (auto* a = cur->as_array()) {
+      if (!isIndex(seg)) {
+        return problem(fmt::format("{} is an array, so \"{}\" must be an index", walked, seg));
+      }
+      const std::size_t index = std::stoul(seg);
+      if (index >= a->size()) {
+        return problem(fmt::format("index {} is out of range: {} has {} entr{}", index, walked,
+                                   a->size(), a->size() == 1 ? "y" : "ies"));
+      }
+      if (last) {
+        newValue.visit([&](auto&& v) { a->replace(a->cbegin() + index, std::move(v)); });
+        return std::nullopt;
+      }
+      cur = a->get(index);
+      walked += fmt::format("[{}]", index);
+    } else {
+      return problem(fmt::format("{} is {}, not a table", walked, typeName(*cur)));
+    }
+  }
+  return std::nullopt;
+}
+
+std::string caseErrorMessage(const std::string& source, const std::vector<std::string>& problems) {
+  std::string text = fmt::format("{}: {} problem{}", source, problems.size(),
+                                 problems.size() == 1 ? "" : "s");
+  for (const auto& p : problems) text += "\n  " + p;
+  return text;
+}
+
+}  // namespace
+
+CaseError::CaseError(std::string sourceName, std::vector<std::string> problems)
+    : std::runtime_error(caseErrorMessage(sourceName, problems)), problems_(std::move(problems)) {}
+
+CaseFile parseCase(std::string_view tomlText, std::string_view sourceName,
+                   const std::vector<std::string>& overrides) {
+  const std::string source(sourceName);
+  toml::table root;
+  try {
+    root = toml::parse(tomlText, sourceName);
+  } catch (const toml::parse_error& e) {
+    // Nothing else can be checked in a file that does not parse.
+    throw CaseError(source, {fmt::format("line {}, column {}: TOML syntax error: {}",
+                                         e.source().begin.line, e.source().begin.column,
+                                         e.description())});
+  }
+
+  Problems problems;
+  for (const auto& o : overrides) {
+    if (auto p = applyOverride(root, o)) problems.push_back(std::move(*p));
+  }
+
+  CaseFile out;
+  out.sourceName = source;
+  CaseValidator(out, problems).run(root);
+  if (!problems.empty()) throw CaseError(source, std::move(problems));
+
+  std::ostringstream resolved;
+  resolved << root;
+  out.resolvedToml = resolved.str();
+  return out;
+}
+
+CaseFile loadCase(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  const std::string source = file.string();
+  const auto cannotRead = [&](std::string_view reason) {
+    return CaseError(source, {fmt::format("cannot read the case file: {}", reason)});
+  };
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (status.type() == fs::file_type::not_found) throw cannotRead("no such file");
+  if (ec) throw cannotRead(ec.message());
+  if (fs::is_directory(status)) throw cannotRead("it is a directory");
+
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw cannotRead(errno ? std::strerror(errno) : "cannot open it");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw cannotRead("read error");
+  return parseCase(text.str(), source, overrides);
+}
+
+}  // namespace sph::io

@@ -1,0 +1,60 @@
+// sph: command-line front end. `sph run CASE ...` and `sph info CASE ...`.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "io/case_file.hpp"
+#include "io/cli/run_case.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sph::io;
+  CLI::App app{"sph: weakly compressible SPH for free-surface flows (drop impact on a wall)"};
+  app.require_subcommand(1);
+
+  std::string casePath;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  RunOptions options;
+  long maxSteps = 0;
+
+  auto addCommon = [&](CLI::App* cmd) {
+    cmd->add_option("case", casePath, "case file (TOML)")->required();
+    cmd->add_option("--set", overrides, "override a case key: section.key=value (value is TOML)")
+        ->take_all();
+    cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  };
+  CLI::App* run = app.add_subcommand("run", "run a case");
+  addCommon(run);
+  std::string outDir;
+  run->add_option("--out", outDir, "run folder (default: runs/<case.name>)");
+  run->add_flag("--force", options.force, "overwrite the outputs of an earlier run in the folder");
+  run->add_option("--max-steps", maxSteps, "stop after this many steps (for benchmarks)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--quiet", options.quiet, "no progress line or periodic log");
+  CLI::App* info = app.add_subcommand("info", "describe a case without running it");
+  addCommon(info);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+
+  try {
+    const CaseFile c = loadCase(casePath, overrides);
+    if (info->parsed()) return infoCase(c);
+    options.outDir = outDir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(outDir);
+    if (maxSteps > 0) options.maxSteps = maxSteps;
+    return runCase(c, options);
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kInternalError;
+  }
+}

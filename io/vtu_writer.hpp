@@ -1,0 +1,20 @@
+#pragma once
+/// @file vtu_writer.hpp
+/// @brief One particle frame as a VTK XML unstructured grid (.vtu), one VTK_VERTEX per particle,
+/// appended raw binary with LZ4 compression (see ecosystem notes: zlib is ~50x slower).
+#include <filesystem>
+
+#include "engine/particle_store.hpp"
+
+namespace sph::io {
+
+enum class VtuCompression { None, LZ4 };
+
+/// Point data written: velocity (3 comps, z = 0 in 2D), pressure, density, mass, kind (uint8),
+/// id (int64), and energy when the store has it. Points are 3D (z = 0 in 2D).
+/// The file is written atomically (temporary name, then rename).
+template <int D>
+void writeVtu(const ParticleStore<D>& store, const std::filesystem::path& file, double time_s,
+              VtuCompression compression = VtuCompression::LZ4);
+
+}  // namespace sph::io

@@ -1,0 +1,30 @@
+#pragma once
+/// @file artificial_viscosity.hpp
+/// @brief Per-pair viscosity policies for the momentum and energy passes.
+/// Monaghan (1992): for v_ij . x_ij < 0, mu_ij = h v_ij.x_ij / (r^2 + 0.01 h^2),
+///   Pi_ij = (-alpha c_bar mu_ij + beta mu_ij^2) / rho_bar, else Pi_ij = 0.
+/// c_bar is taken as c0: in weakly compressible flow the local sound speed differs from c0 by
+/// (gamma-1)/2 times the density variation, well under 1% here.
+
+namespace sph::kernels {
+
+struct NoArtificialViscosity {
+  static constexpr bool enabled = false;
+  double pi(double, double, double) const { return 0.0; }
+};
+
+struct MonaghanViscosity {
+  static constexpr bool enabled = true;
+  double alpha, beta, c0, h;
+
+  /// @param vx   v_ij . x_ij
+  /// @param r2   |x_ij|^2
+  /// @param rhoBar  (rho_i + rho_j) / 2
+  double pi(double vx, double r2, double rhoBar) const {
+    if (vx >= 0.0) return 0.0;  // only approaching pairs are damped
+    const double mu = h * vx / (r2 + 0.01 * h * h);
+    return (-alpha * c0 * mu + beta * mu * mu) / rhoBar;
+  }
+};
+
+}  // namespace sph::kernels

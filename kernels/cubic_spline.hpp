@@ -1,0 +1,58 @@
+#pragma once
+/// @file cubic_spline.hpp
+/// @brief M4 cubic B-spline kernel (Monaghan & Lattanzio 1985), support 2h.
+///   W(q) = sigma [1 - 1.5 q^2 + 0.75 q^3]  for 0 <= q < 1
+///        = sigma 0.25 (2 - q)^3            for 1 <= q < 2,   q = r / h
+///   sigma = 10 / (7 pi h^2) in 2D, 1 / (pi h^3) in 3D.
+#include <numbers>
+
+namespace sph::kernels {
+
+template <int D>
+struct CubicSpline {
+  static_assert(D == 2 || D == 3);
+  static constexpr double kSupportRatio = 2.0;  ///< support radius over h
+
+  double h, invH, sigma;
+
+  explicit CubicSpline(double h_m)
+      : h(h_m), invH(1.0 / h_m),
+        sigma(D == 2 ? 10.0 / (7.0 * std::numbers::pi * h_m * h_m)
+                     : 1.0 / (std::numbers::pi * h_m * h_m * h_m)) {}
+
+  double support() const { return kSupportRatio * h; }
+
+  double W(double r) const {
+    const double q = r * invH;
+    if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return sigma * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+
+  /// dW/dr.
+  double dWdr(double r) const {
+    const double q = r * invH;
+    if (q < 1.0) return sigma * invH * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -sigma * invH * 0.75 * t * t;
+    }
+    return 0.0;
+  }
+
+  /// (dW/dr) / r, so that grad_i W_ij = x_ij * gradFactor(r). Finite at r = 0.
+  double gradFactor(double r) const {
+    const double q = r * invH;
+    if (q < 1.0) return sigma * invH * invH * (-3.0 + 2.25 * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -sigma * invH * 0.75 * t * t / r;
+    }
+    return 0.0;
+  }
+};
+
+}  // namespace sph::kernels

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what a bare Debian 12 lacks (only the missing packages), then configures and builds
+# the project into build/ (Release, -O3). Safe to run again: it skips what is already done.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(g++ make cmake libeigen3-dev libvtk9-dev libgtest-dev libbenchmark-dev
+          libtomlplusplus-dev libcli11-dev libfmt-dev python3-vtk9 python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get -o DPkg::Lock::Timeout=600 update -qq
+  # libvtk9-dev without recommends: its dependencies' recommends add ~150 MB and nothing we use.
+  $sudo apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
+cmake --build build -j"$(nproc)"

@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# One GoogleTest executable per tests/unit/test_*.cpp (each test well under a second or two).
+file(GLOB SPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(src IN LISTS SPH_UNIT_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sph_io GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
+
+
+# The writer test reads frames back through VTK itself.
+target_link_libraries(test_vtu_writer PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
+
+add_subdirectory(validation)
+
+add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh
+         $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_end_to_end PROPERTIES LABELS validation TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)

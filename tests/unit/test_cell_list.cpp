@@ -1,0 +1,124 @@
+// The cell list must find exactly the pairs a brute-force search finds, including adversarial
+// layouts: particles on cell faces, a single particle, everything in one cell, and 3D.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "engine/cell_list.hpp"
+
+using namespace sph;
+
+namespace {
+
+template <int D>
+ParticleStore<D> storeFrom(const std::vector<std::array<double, D>>& points) {
+  ParticleStore<D> s;
+  s.resize(static_cast<Eigen::Index>(points.size()), 0, 0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int d = 0; d < D; ++d) s.x[d][static_cast<Eigen::Index>(i)] = points[i][d];
+  return s;
+}
+
+template <int D>
+std::set<std::pair<long, long>> brutePairs(const ParticleStore<D>& s, double cutoff) {
+  std::set<std::pair<long, long>> pairs;
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    for (Eigen::Index j = 0; j < s.size(); ++j) {
+      if (i == j) continue;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) r2 += (s.x[d][i] - s.x[d][j]) * (s.x[d][i] - s.x[d][j]);
+      if (r2 < cutoff * cutoff) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+template <int D>
+std::set<std::pair<long, long>> cellPairs(const ParticleStore<D>& s, const CellList<D>& cells) {
+  std::set<std::pair<long, long>> pairs;
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        EXPECT_DOUBLE_EQ(x_ij[d], s.x[d][i] - s.x[d][j]);
+        r2 += x_ij[d] * x_ij[d];
+      }
+      EXPECT_DOUBLE_EQ(r, std::sqrt(r2));
+      EXPECT_TRUE(pairs.insert({i, j}).second) << "pair visited twice";
+    });
+  return pairs;
+}
+
+template <int D>
+void expectSamePairs(const std::vector<std::array<double, D>>& points, double cutoff,
+                     std::array<double, D> lo, std::array<double, D> hi) {
+  const ParticleStore<D> s = storeFrom<D>(points);
+  CellList<D> cells(lo, hi, cutoff);
+  cells.build(s);
+  const auto expected = brutePairs(s, cutoff);
+  EXPECT_EQ(cellPairs(s, cells), expected);
+  // Every particle appears exactly once in the sorted order.
+  std::set<std::int32_t> seen(cells.sorted().begin(), cells.sorted().end());
+  EXPECT_EQ(seen.size(), points.size());
+}
+
+}  // namespace
+
+TEST(CellList, RandomPoints2D) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 2>> pts(800);
+  for (auto& p : pts) p = {u(rng), u(rng)};
+  expectSamePairs<2>(pts, 0.07, {0.0, 0.0}, {1.0, 1.0});
+}
+
+TEST(CellList, RandomPoints3D) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::vector<std::array<double, 3>> pts(700);
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  expectSamePairs<3>(pts, 0.15, {-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5});
+}
+
+TEST(CellList, PointsOnCellFacesAndAtExactlyTheCutoff) {
+  // A lattice whose spacing equals the cutoff: every point sits on cell faces, and lattice
+  // neighbours are exactly at r = cutoff (excluded: the visitor uses r < cutoff).
+  const double c = 0.25;
+  std::vector<std::array<double, 2>> pts;
+  for (int a = 0; a <= 4; ++a)
+    for (int b = 0; b <= 4; ++b) pts.push_back({a * c, b * c});
+  pts.push_back({0.5 * c, 0.5 * c});  // and one at the centre of a cell, near four face points
+  expectSamePairs<2>(pts, c, {0.0, 0.0}, {1.0, 1.0});
+  // Points on the outer faces of the box itself.
+  expectSamePairs<2>({{0.0, 0.0}, {1.0, 1.0}, {1.0, 0.0}, {0.9, 0.95}, {0.0, 1.0}}, 0.2, {0.0, 0.0}, {1.0, 1.0});
+}
+
+TEST(CellList, SingleParticleHasNoNeighbours) {
+  expectSamePairs<2>({{0.3, 0.3}}, 0.1, {0.0, 0.0}, {1.0, 1.0});
+  expectSamePairs<3>({{0.3, 0.3, 0.3}}, 0.1, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+}
+
+TEST(CellList, AllParticlesInOneCell) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.40, 0.45);
+  std::vector<std::array<double, 3>> pts(200);
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  expectSamePairs<3>(pts, 0.1, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+}
+
+TEST(CellList, SameOrderForAnyThreadCount) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 2>> pts(5000);
+  for (auto& p : pts) p = {u(rng), u(rng)};
+  const auto s = storeFrom<2>(pts);
+  CellList<2> one({0, 0}, {1, 1}, 0.03), two({0, 0}, {1, 1}, 0.03);
+  omp_set_num_threads(1);
+  one.build(s);
+  omp_set_num_threads(2);
+  two.build(s);
+  EXPECT_EQ(one.sorted(), two.sorted());
+}

@@ -1,0 +1,43 @@
+// The drop-impact case at coarse spacing (1 mm, 333 particles): it runs to T = 3, stays
+// left-right symmetric, keeps its width until contact and spreads after it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/diagnostics.hpp"
+#include "engine/scene_builder.hpp"
+#include "engine/simulation.hpp"
+#include "tests/support/scenes.hpp"
+
+using namespace sph;
+
+TEST(DropCoarse, RunsStaysSymmetricAndSpreads) {
+  const double dx = 1e-3, D = 0.02, tRef = 0.02;
+  const Settings st = scenes::dropImpact(dx);
+  Simulation<2> sim(st, buildScene<2>(st));
+  const double w0 = measureFluid(sim.store(), st).width_m;
+  double widthAtT1 = 0, widthAtT3 = 0;
+  while (sim.time() < 3 * tRef) {
+    sim.advance(sim.nextStep());
+    if (widthAtT1 == 0 && sim.time() >= tRef) widthAtT1 = measureFluid(sim.store(), st).width_m;
+    ASSERT_FALSE(checkHealth(sim.store(), 1000.0).has_value()) << "blew up at t = " << sim.time();
+  }
+  const auto& s = sim.store();
+  widthAtT3 = measureFluid(s, st).width_m;
+  // Before contact (T = 1.33 in free fall) the disc only translates.
+  EXPECT_NEAR(widthAtT1, w0, 1e-3 * dx);
+  // After it, the drop spreads: the reference has W/D = 1.83 at T = 3; at this coarse spacing
+  // anything above 1.5 shows spreading happened, and below 3 that it did not fly apart.
+  EXPECT_GT(widthAtT3 / D, 1.5);
+  EXPECT_LT(widthAtT3 / D, 3.0);
+  // Symmetry: the set-up is mirror-symmetric about x = 0, so only round-off (summation order
+  // differs between mirror particles) can break it; 1% of a spacing is far above that.
+  double xmin = 1, xmax = -1, xsum = 0;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
+    xmin = std::min(xmin, s.x[0][i]);
+    xmax = std::max(xmax, s.x[0][i]);
+    xsum += s.x[0][i];
+  }
+  EXPECT_NEAR(xmax, -xmin, 0.01 * dx);
+  EXPECT_NEAR(xsum / s.nFluid, 0.0, 0.01 * dx);
+}
