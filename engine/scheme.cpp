@@ -18,6 +18,7 @@ std::vector<std::string> Scheme::passes() const {
   std::vector<std::string> p = {"cell_list", "equation_of_state"};
   if (walls) p.push_back("wall_pressure");
   if (stress) p.push_back("velocity_gradient");
+  if (stress && walls) p.push_back("wall_stress");
   p.push_back("continuity");
   std::string momentum = "momentum(pressure";
   if (stress) momentum += "+stress";

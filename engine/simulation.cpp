@@ -11,6 +11,7 @@
 #include "engine/passes/momentum.hpp"
 #include "engine/passes/velocity_gradient.hpp"
 #include "engine/passes/wall_pressure.hpp"
+#include "engine/passes/wall_stress.hpp"
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
@@ -99,6 +100,12 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc) {
   if constexpr (kStress) {
     ScopedTimer t(times_.velocityGradient);
     velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+  }
+  if constexpr (kStress) {
+    if (scheme_.walls) {
+      ScopedTimer t(times_.wallStress);
+      wallStressPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+    }
   }
   {
     ScopedTimer t(times_.continuity);

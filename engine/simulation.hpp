@@ -38,7 +38,7 @@ class DomainExitError : public std::runtime_error {
 
 /// Seconds spent in each pass so far (wall clock).
 struct PassTimes {
-  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0,
+  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
          continuity = 0, momentum = 0, energy = 0, integrate = 0;
 };
 

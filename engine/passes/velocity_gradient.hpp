@@ -3,8 +3,8 @@
 /// @brief velocityGradientPass: velocity gradient and Newtonian deviatoric stress (seed eqs. 8-9,
 /// indices made consistent; physics notes section 2):
 ///   k_i^ab = sum_j (m_j / rho_j) (v_j^a - v_i^a) dW_ij/dx_i^b,   tau_i = eta (k_i + k_i^T)
-/// Wall and dummy particles take part with zero velocity (no-slip). Their own tau stays zero:
-/// the pair term tau_i/rho_i^2 then carries the wall shear (see cases/README.md, "wall stress").
+/// Wall and dummy particles take part with zero velocity (no-slip). Their own tau comes from
+/// wallStressPass (wall_stress.hpp).
 /// Reads x, vPred, m, rhoPred; writes tau (fluid range).
 #include "engine/cell_list.hpp"
 #include "engine/particle_store.hpp"

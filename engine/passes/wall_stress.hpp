@@ -1,0 +1,61 @@
+#pragma once
+/// @file wall_stress.hpp
+/// @brief wallStressPass: Newtonian stress on wall particles, from their own velocity gradient,
+/// and copied to each dummy from its nearest wall particle (as the pressure is).
+///
+/// Why: with sigma = -pI + tau, the symmetric pair term sum_j m_j (tau_i/rho_i^2 + tau_j/rho_j^2)
+/// transmits a wall shear of (tau_fluid + tau_wall)/2. With tau_wall = 0 the wall drags the fluid
+/// with only half the no-slip shear (measured: 0.47 eta du/dy on a linear profile); with
+/// tau_wall = the wall shear, the drag is right.
+/// The wall sees fluid on one side only, so its gradient is renormalised (Bonet & Lok 1999):
+///   k_w = [ sum_f V_f (v_f - v_w) (x) grad_w W_wf ] L^-1,  L = sum_f V_f (x_f - x_w) (x) grad_w W_wf
+/// over fluid neighbours f, exact for a linear velocity profile. Where L is nearly singular
+/// (a wall particle with few fluid neighbours, e.g. at a contact line) tau_w = 0.
+/// Reads x, vPred, m, rhoPred (fluid); writes tau (wall and dummy ranges).
+#include <Eigen/Dense>
+
+#include "engine/cell_list.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+template <int D, class Kernel>
+void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+                    double viscosity_Pas) {
+  using Mat = Eigen::Matrix<double, D, D>;
+  const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
+  // A flat wall has L = I/2 (det 2^-D); below a tenth of that the fluid is too sparse to trust.
+  const double minDet = 0.1 / (1 << D);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index w = begin; w < end; ++w) {
+    Mat k = Mat::Zero(), L = Mat::Zero();
+    cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
+      if (f >= nFluid) return;
+      const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) {
+          k(a, b) += s.vPred[a][f] * x_wf[b] * g;  // the wall's own velocity is zero
+          L(a, b) -= x_wf[a] * x_wf[b] * g;        // x_f - x_w = -x_wf
+        }
+    });
+    Mat tau = Mat::Zero();
+    if (L.determinant() > minDet) {
+      const Mat grad = k * L.inverse();
+      tau = viscosity_Pas * (grad + grad.transpose());
+    }
+    for (int a = 0; a < D; ++a) s.tau[a][w] = tau(a, a);
+    s.tau[D][w] = tau(0, 1);
+    if constexpr (D == 3) {
+      s.tau[4][w] = tau(0, 2);
+      s.tau[5][w] = tau(1, 2);
+    }
+  }
+  const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index k = 0; k < nDummy; ++k) {
+    const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
+    for (auto& t : s.tau) t[dummyBegin + k] = t[w];
+  }
+}
+
+}  // namespace sph
