@@ -37,6 +37,8 @@ void ParticleStore<D>::forEachArray(Fn&& fn) {
   if (isActive(Field::EnergyRate)) fn(dedt);
   if (isActive(Field::Stress))
     for (auto& a : tau) fn(a);
+  if (isActive(Field::NoSlipVelocity))
+    for (auto& a : vNoSlip) fn(a);
 }
 
 template <int D>
@@ -47,6 +49,7 @@ void ParticleStore<D>::activate(Field f) {
     case Field::Energy: e = Array::Zero(n); break;
     case Field::EnergyRate: dedt = Array::Zero(n); break;
     case Field::Stress: for (auto& a : tau) a = Array::Zero(n); break;
+    case Field::NoSlipVelocity: for (auto& a : vNoSlip) a = Array::Zero(n); break;
     default: break;  // the core fields are always allocated
   }
 }
@@ -87,6 +90,8 @@ Eigen::Index ParticleStore<D>::append(Kind k, const std::array<double, D>& pos,
   if (isActive(Field::EnergyRate)) pushBack(dedt, 0.0);
   if (isActive(Field::Stress))
     for (auto& a : tau) pushBack(a, 0.0);
+  if (isActive(Field::NoSlipVelocity))
+    for (auto& a : vNoSlip) pushBack(a, 0.0);
   kind.push_back(k);
   id.push_back(particleId);
   switch (k) {
@@ -139,6 +144,7 @@ std::size_t ParticleStore<D>::bytesAllocated() const {
   for (const auto& a : dvdt) add(a);
   add(rho); add(rhoPred); add(drhodt); add(p); add(m); add(e); add(dedt);
   for (const auto& a : tau) add(a);
+  for (const auto& a : vNoSlip) add(a);
   bytes += kind.size() * sizeof(Kind) + id.size() * sizeof(std::int64_t);
   bytes += nearestWall.size() * sizeof(std::int32_t);
   return bytes;

@@ -18,11 +18,11 @@ enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2 };
 /// The closed set of per-particle fields. Position/velocity/... are vectors (D components).
 enum class Field : int {
   Position, Velocity, VelocityPred, Acceleration, Density, DensityPred, DensityRate,
-  Pressure, Mass, Energy, EnergyRate, Stress, Kind, Id, Count
+  Pressure, Mass, Energy, EnergyRate, Stress, NoSlipVelocity, Kind, Id, Count
 };
 inline constexpr std::array<std::string_view, static_cast<int>(Field::Count)> kFieldNames = {
     "position", "velocity", "velocity_pred", "acceleration", "density", "density_pred",
-    "density_rate", "pressure", "mass", "energy", "energy_rate", "stress", "kind", "id"};
+    "density_rate", "pressure", "mass", "energy", "energy_rate", "stress", "no_slip_velocity", "kind", "id"};
 static_assert(kFieldNames.size() == static_cast<std::size_t>(Field::Count));
 
 template <int D>
@@ -45,6 +45,9 @@ struct ParticleStore {
   Array e;                       ///< specific internal energy (J/kg); optional
   Array dedt;                    ///< its rate (W/kg); optional
   std::array<Array, kStressComponents> tau;  ///< deviatoric stress (Pa); optional
+  /// Velocity the Laplacian viscosity sees (m/s): vPred for fluid, the no-slip mirror
+  /// 2 v_wall - v~ for wall and dummy particles (wall_velocity.hpp); optional.
+  std::array<Array, D> vNoSlip;
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
   /// For each dummy particle (in order), the index of its nearest wall particle, counted from wallBegin().
@@ -82,7 +85,7 @@ struct ParticleStore {
  private:
   template <class Fn> void forEachArray(Fn&& fn);
   std::array<bool, static_cast<int>(Field::Count)> active_ = {
-      true, true, true, true, true, true, true, true, true, false, false, false, true, true};
+      true, true, true, true, true, true, true, true, true, false, false, false, false, true, true};
 };
 
 extern template struct ParticleStore<2>;

@@ -6,7 +6,9 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   Scheme s;
   s.kernel = settings.numerics.kernel;
   s.walls = sceneHasWalls;
-  s.stress = settings.physics.viscosity_Pas > 0.0;
+  const bool viscous = settings.physics.viscosity_Pas > 0.0;
+  s.stress = viscous && settings.physics.viscousForm == ViscousForm::StressTensor;
+  s.laplacianViscosity = viscous && settings.physics.viscousForm == ViscousForm::Laplacian;
   s.artificialViscosity = settings.physics.avAlpha > 0.0 || settings.physics.avBeta > 0.0;
   const Vec3& g = settings.physics.gravity_ms2;
   s.gravity = g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0;
@@ -19,9 +21,11 @@ std::vector<std::string> Scheme::passes() const {
   if (walls) p.push_back("wall_pressure");
   if (stress) p.push_back("velocity_gradient");
   if (stress && walls) p.push_back("wall_stress");
+  if (laplacianViscosity) p.push_back("wall_velocity");
   p.push_back("continuity");
   std::string momentum = "momentum(pressure";
   if (stress) momentum += "+stress";
+  if (laplacianViscosity) momentum += "+laplacian_viscosity";
   if (artificialViscosity) momentum += "+artificial_viscosity";
   if (gravity) momentum += "+gravity";
   p.push_back(momentum + ")");
@@ -34,6 +38,7 @@ std::vector<std::string> Scheme::fields() const {
                                 "density_pred", "density_rate", "pressure", "mass", "kind", "id"};
   if (walls) f.push_back("nearest_wall");
   if (stress) f.push_back("stress");
+  if (laplacianViscosity) f.push_back("no_slip_velocity");
   if (energy) {
     f.push_back("energy");
     f.push_back("energy_rate");

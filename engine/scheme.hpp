@@ -13,6 +13,7 @@ struct Scheme {
   bool walls = false;                ///< wall-pressure pass (scene has wall particles)
   bool stress = false;               ///< velocity-gradient pass and Newtonian stress (eta > 0);
                                      ///< with walls also the wall-stress pass
+  bool laplacianViscosity = false;   ///< Morris pair viscosity (eta > 0, viscous_form = laplacian)
   bool artificialViscosity = false;  ///< Monaghan Pi_ij term (alpha or beta > 0)
   bool gravity = false;              ///< body force term (g != 0)
   bool energy = false;               ///< energy pass and e field

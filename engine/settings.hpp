@@ -14,6 +14,12 @@ using Vec3 = std::array<double, 3>;
 
 enum class KernelType { CubicSpline, WendlandC2 };
 
+/// How the physical viscosity enters the momentum equation.
+enum class ViscousForm {
+  StressTensor,  ///< the seed paper's: velocity gradient, tau = eta (k + k^T), div of sigma
+  Laplacian      ///< Morris et al. (1997): eta Laplacian of v straight from v_ij, pair by pair
+};
+
 /// What happens to a fluid particle that leaves the domain box.
 enum class ExitPolicy { Drop, Error };
 
@@ -22,6 +28,7 @@ struct PhysicsSettings {
   double soundSpeed_ms = 20.0;        ///< c0, numerical speed of sound
   double gamma = 7.0;                 ///< Tait exponent
   double viscosity_Pas = 0.0;         ///< dynamic viscosity eta (Newtonian stress)
+  ViscousForm viscousForm = ViscousForm::StressTensor;
   double avAlpha = 0.0;               ///< Monaghan artificial viscosity alpha
   double avBeta = 0.0;                ///< Monaghan artificial viscosity beta
   Vec3 gravity_ms2 = {0.0, 0.0, 0.0}; ///< body acceleration

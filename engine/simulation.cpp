@@ -12,6 +12,7 @@
 #include "engine/passes/velocity_gradient.hpp"
 #include "engine/passes/wall_pressure.hpp"
 #include "engine/passes/wall_stress.hpp"
+#include "engine/passes/wall_velocity.hpp"
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
@@ -57,6 +58,7 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store)
       h_(settings.numerics.smoothingRatio * settings.numerics.spacing_m),
       eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma) {
   if (scheme_.stress) store_.activate(Field::Stress);
+  if (scheme_.laplacianViscosity) store_.activate(Field::NoSlipVelocity);
   if (scheme_.energy) {
     store_.activate(Field::Energy);
     store_.activate(Field::EnergyRate);
@@ -76,18 +78,25 @@ void Simulation<D>::chooseForces(const Kernel& kernel) {
   const PhysicsSettings& ph = settings_.physics;
   const kernels::MonaghanViscosity av{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_};
   // One dispatch per run over the compile-time policies; nothing is decided inside the loops.
-  const int key = (scheme_.artificialViscosity ? 1 : 0) + (scheme_.stress ? 2 : 0);
-  switch (key) {
-    case 0: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::NoArtificialViscosity, false>(kernel, {}); }; break;
-    case 1: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::MonaghanViscosity, false>(kernel, av); }; break;
-    case 2: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::NoArtificialViscosity, true>(kernel, {}); }; break;
-    default: forces_ = [=](Simulation& s) { s.runForces<Kernel, kernels::MonaghanViscosity, true>(kernel, av); }; break;
+  const kernels::LaplacianViscosity lap{ph.viscosity_Pas, h_};
+  using NoAv = kernels::NoArtificialViscosity;
+  using Av = kernels::MonaghanViscosity;
+  using NoLap = kernels::NoLaplacianViscosity;
+  using Lap = kernels::LaplacianViscosity;
+  const int viscous = scheme_.stress ? 1 : (scheme_.laplacianViscosity ? 2 : 0);
+  switch (viscous * 2 + (scheme_.artificialViscosity ? 1 : 0)) {
+    case 0: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, false>(kernel, {}, NoLap{}); }; break;
+    case 1: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, false>(kernel, av, NoLap{}); }; break;
+    case 2: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, true>(kernel, {}, NoLap{}); }; break;
+    case 3: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, true>(kernel, av, NoLap{}); }; break;
+    case 4: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, false>(kernel, {}, lap); }; break;
+    default: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, false>(kernel, av, lap); }; break;
   }
 }
 
 template <int D>
-template <class Kernel, class Visc, bool kStress>
-void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc) {
+template <class Kernel, class Visc, bool kStress, class Laplacian>
+void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian) {
   const Vec3& g = settings_.physics.gravity_ms2;
   {
     ScopedTimer t(times_.equationOfState);
@@ -107,17 +116,21 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc) {
       wallStressPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
     }
   }
+  if constexpr (Laplacian::enabled) {
+    ScopedTimer t(times_.wallVelocity);
+    wallVelocityPass(store_, *cells_, kernel);
+  }
   {
     ScopedTimer t(times_.continuity);
     continuityPass(store_, *cells_, kernel);
   }
   {
     ScopedTimer t(times_.momentum);
-    momentumPass<D, kStress>(store_, *cells_, kernel, visc, g);
+    momentumPass<D, kStress>(store_, *cells_, kernel, visc, laplacian, g);
   }
   if (scheme_.energy) {
     ScopedTimer t(times_.energy);
-    energyPass<D, kStress>(store_, *cells_, kernel, visc);
+    energyPass<D, kStress>(store_, *cells_, kernel, visc, laplacian);
   }
 }
 

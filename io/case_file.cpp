@@ -453,6 +453,11 @@ class CaseValidator {
     if (auto v = r.number("sound_speed", "m/s", Need::Required, kPositive)) p.soundSpeed_ms = *v;
     p.gamma = r.number("gamma", "", Need::Optional, kPositive).value_or(7.0);
     p.viscosity_Pas = r.number("viscosity", "Pa s", Need::Optional, kNonNegative).value_or(0.0);
+    p.viscousForm = r.choice<ViscousForm>("viscous_form",
+                                          {{"stress_tensor", ViscousForm::StressTensor},
+                                           {"laplacian", ViscousForm::Laplacian}},
+                                          Need::Optional)
+                        .value_or(ViscousForm::StressTensor);
     p.gravity_ms2 = r.vector("gravity", "m/s^2", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
     p.avAlpha = r.number("av_alpha", "", Need::Optional, kNonNegative).value_or(0.0);
     p.avBeta = r.number("av_beta", "", Need::Optional, kNonNegative).value_or(0.0);

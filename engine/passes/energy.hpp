@@ -8,9 +8,9 @@
 
 namespace sph {
 
-template <int D, bool kStress, class Kernel, class Viscosity>
+template <int D, bool kStress, class Kernel, class Viscosity, class Laplacian>
 void energyPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                const Viscosity& visc) {
+                const Viscosity& visc, const Laplacian& laplacian) {
   const Eigen::Index n = s.nFluid;
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -18,7 +18,7 @@ void energyPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& ker
     double sum = 0.0;
     cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       std::array<double, D> v_ij;
-      const auto F = pairForce<D, kStress>(s, si, i, j, x_ij, kernel.gradFactor(r), visc, v_ij);
+      const auto F = pairForce<D, kStress>(s, si, i, j, x_ij, kernel.gradFactor(r), visc, v_ij, laplacian);
       for (int d = 0; d < D; ++d) sum += v_ij[d] * F[d];
     });
     s.dedt[i] = -0.5 * sum;

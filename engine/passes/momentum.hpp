@@ -8,9 +8,9 @@
 
 namespace sph {
 
-template <int D, bool kStress, class Kernel, class Viscosity>
+template <int D, bool kStress, class Kernel, class Viscosity, class Laplacian>
 void momentumPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                  const Viscosity& visc, const Vec3& gravity_ms2) {
+                  const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2) {
   const Eigen::Index n = s.nFluid;
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -18,7 +18,7 @@ void momentumPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& k
     std::array<double, D> acc{};
     cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       std::array<double, D> v_ij;
-      const auto F = pairForce<D, kStress>(s, si, i, j, x_ij, kernel.gradFactor(r), visc, v_ij);
+      const auto F = pairForce<D, kStress>(s, si, i, j, x_ij, kernel.gradFactor(r), visc, v_ij, laplacian);
       for (int d = 0; d < D; ++d) acc[d] += F[d];
     });
     for (int d = 0; d < D; ++d) s.dvdt[d][i] = acc[d] + gravity_ms2[d];

@@ -2,13 +2,15 @@
 /// @file pair_force.hpp
 /// @brief The pair term shared by the momentum and energy passes (seed eqs. 5-6):
 ///   F_ij^a = m_j (sigma_i^ab / rho_i^2 + sigma_j^ab / rho_j^2 - Pi_ij delta^ab) dW_ij/dx_i^b
-/// with sigma = -p I + tau. dv_i/dt = sum_j F_ij + g and de_i/dt = -1/2 sum_j v_ij . F_ij, so
-/// both passes use the very same pair term and energy is conserved pair by pair.
-/// kStress and the viscosity policy are compile-time: a disabled term costs nothing.
+/// with sigma = -p I + tau, plus, with viscous_form = laplacian instead of tau, the Morris term
+/// (kernels/artificial_viscosity.hpp). dv_i/dt = sum_j F_ij + g and de_i/dt = -1/2 sum_j v_ij . F_ij,
+/// so both passes use the very same pair term and energy is conserved pair by pair.
+/// kStress and the viscosity policies are compile-time: a disabled term costs nothing.
 #include <array>
 
 #include "engine/particle_store.hpp"
 #include "engine/passes/velocity_gradient.hpp"
+#include "kernels/artificial_viscosity.hpp"
 
 namespace sph {
 
@@ -29,11 +31,12 @@ inline PairSide<D> loadSide(const ParticleStore<D>& s, Eigen::Index i) {
   return side;
 }
 
-template <int D, bool kStress, class Viscosity>
+template <int D, bool kStress, class Viscosity, class Laplacian = kernels::NoLaplacianViscosity>
 inline std::array<double, D> pairForce(const ParticleStore<D>& s, const PairSide<D>& si,
                                        Eigen::Index i, Eigen::Index j,
                                        const std::array<double, D>& x_ij, double gradFactor,
-                                       const Viscosity& visc, std::array<double, D>& v_ij) {
+                                       const Viscosity& visc, std::array<double, D>& v_ij,
+                                       const Laplacian& laplacian = {}) {
   const double rho_j = s.rhoPred[j];
   const double invRho2_j = 1.0 / (rho_j * rho_j);
   double vx = 0.0, r2 = 0.0;
@@ -48,6 +51,11 @@ inline std::array<double, D> pairForce(const ParticleStore<D>& s, const PairSide
   const double mj = s.m[j];
   std::array<double, D> F;
   for (int a = 0; a < D; ++a) F[a] = iso * x_ij[a];
+  if constexpr (Laplacian::enabled) {
+    // The no-slip velocities: equal to vPred for fluid, mirrored through the wall for boundaries.
+    const double c = laplacian.factor(r2, si.rho, rho_j);
+    for (int a = 0; a < D; ++a) F[a] += c * (s.vNoSlip[a][i] - s.vNoSlip[a][j]);
+  }
   if constexpr (kStress) {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b)

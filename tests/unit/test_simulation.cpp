@@ -143,3 +143,35 @@ TEST(Simulation, ParticlesLeavingTheDomainAreDroppedOrStopTheRun) {
   }
   EXPECT_TRUE(thrown);
 }
+
+TEST(Simulation, FreeCubeIn3DConservesLinearMomentum) {
+  Settings st;
+  st.dimension = 3;
+  st.physics.density_kgm3 = 1000.0;
+  st.physics.soundSpeed_ms = 10.0;
+  st.physics.viscosity_Pas = 0.5;
+  st.physics.avAlpha = 0.1;
+  st.numerics.spacing_m = 0.01;
+  st.numerics.kernel = KernelType::WendlandC2;
+  st.domain.min = {-1.0, -1.0, -1.0};
+  st.domain.max = {1.0, 1.0, 1.0};
+  FluidBlock b;
+  b.max = {0.08, 0.08, 0.08};
+  st.fluids.push_back(b);
+  ParticleStore<3> s = buildScene<3>(st);
+  ASSERT_EQ(s.nFluid, 512);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.3);
+  for (Eigen::Index i = 0; i < s.nFluid; ++i)
+    for (int d = 0; d < 3; ++d) s.v[d][i] = s.vPred[d][i] = n(rng);
+  Simulation<3> sim(st, std::move(s));
+  const FluidStats before = measureFluid(sim.store(), st);
+  double scale = 0;
+  for (Eigen::Index i = 0; i < sim.store().nFluid; ++i)
+    scale += sim.store().m[i] * std::sqrt(sim.store().v[0][i] * sim.store().v[0][i] +
+                                          sim.store().v[1][i] * sim.store().v[1][i] +
+                                          sim.store().v[2][i] * sim.store().v[2][i]);
+  for (int k = 0; k < 50; ++k) sim.advance(0.5 * sim.limits().min());
+  const FluidStats after = measureFluid(sim.store(), st);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(after.momentum[d], before.momentum[d], 1e-11 * scale);
+}

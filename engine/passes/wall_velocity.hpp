@@ -1,0 +1,32 @@
+#pragma once
+/// @file wall_velocity.hpp
+/// @brief wallVelocityPass: the no-slip velocity that wall and dummy particles present to the
+/// Laplacian viscosity (Morris et al. 1997; Adami et al. 2012, eq. 22-23):
+///   v~_b = sum_f v_f W_bf / sum_f W_bf  (fluid neighbours f),   v_b = 2 v_wall - v~_b
+/// with v_wall = 0 (fixed walls), so the velocity extends through the wall antisymmetrically and
+/// vanishes on it. Continuity still sees the true wall velocity (zero). Fluid particles copy vPred.
+/// Reads x, vPred (fluid); writes vNoSlip (all particles).
+#include "engine/cell_list.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+template <int D, class Kernel>
+void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+  const Eigen::Index nFluid = s.nFluid, n = s.size();
+  for (int d = 0; d < D; ++d) s.vNoSlip[d].head(nFluid) = s.vPred[d].head(nFluid);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index b = nFluid; b < n; ++b) {
+    std::array<double, D> sumVW{};
+    double sumW = 0.0;
+    cells.forEachNeighbor(s, b, [&](Eigen::Index f, const std::array<double, D>&, double r) {
+      if (f >= nFluid) return;
+      const double W = kernel.W(r);
+      for (int d = 0; d < D; ++d) sumVW[d] += s.vPred[d][f] * W;
+      sumW += W;
+    });
+    for (int d = 0; d < D; ++d) s.vNoSlip[d][b] = sumW > 0.0 ? -sumVW[d] / sumW : 0.0;
+  }
+}
+
+}  // namespace sph
