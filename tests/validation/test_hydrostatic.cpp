@@ -67,9 +67,25 @@ TEST(Hydrostatic, ColumnSettlesToRhoGDepth) {
   }
   const double l2 = std::sqrt(err2 / ref2);
   std::printf("hydrostatic: pressure L2 relative error %.4f below the top two layers\n", l2);
-  // Measured 1-2%. The floor is 5%: weakly compressible noise plus the wall extrapolation at 20
-  // particles a column; a wrong gravity term in the wall pass (or none) gives > 10%.
+  // Measured 2.2%. The floor is 5%: weakly compressible noise plus the wall extrapolation at 20
+  // particles a column. (The fluid pressure alone hardly notices the wall pass's gravity term:
+  // without it this error is 3.0%, so the wall pressure is checked on its own below.)
   EXPECT_LT(l2, 0.05);
+  // The bottom wall particles carry the column's weight: measured 1% high; 3% is the tolerance.
+  // (The fluid next to the wall re-compresses to balance whatever the wall gives, so even
+  // without the pass's gravity term this lands only 2% low: tests/unit/test_wall_pressure.cpp
+  // checks that term exactly.)
+  double pWall = 0;
+  int nWall = 0;
+  for (Eigen::Index w = s.wallBegin(); w < s.wallEnd(); ++w)
+    if (s.x[1][w] == 0.0 && s.x[0][w] > 0.25 * L && s.x[0][w] < 0.75 * L) {
+      pWall += s.p[w];
+      ++nWall;
+    }
+  ASSERT_GT(nWall, 0);
+  const double pBottom = st.physics.density_kgm3 * g * surface;
+  std::printf("hydrostatic: bottom wall pressure %.1f Pa, rho0 g H = %.1f Pa\n", pWall / nWall, pBottom);
+  EXPECT_NEAR(pWall / nWall, pBottom, 0.03 * pBottom);
   const FluidStats stats = measureFluid(s, st);
   // Settled: speeds small against the free-fall speed sqrt(g H) ~ 1 m/s.
   EXPECT_LT(stats.maxSpeed_ms, 0.02);
