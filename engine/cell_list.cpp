@@ -34,6 +34,12 @@ void CellList<D>::build(const ParticleStore<D>& store) {
   sorted_.resize(static_cast<std::size_t>(n));
   const int threads = omp_get_max_threads();
   threadCounts_.assign(static_cast<std::size_t>(threads) * static_cast<std::size_t>(cells), 0);
+  const Index firstStatic = store.nFluid;
+  if (static_cast<Index>(boundaryCells_.size()) != n - firstStatic) {
+    boundaryCells_.resize(static_cast<std::size_t>(n - firstStatic));
+    for (Index i = firstStatic; i < n; ++i)
+      boundaryCells_[static_cast<std::size_t>(i - firstStatic)] = static_cast<std::int32_t>(cellOf(store, i));
+  }
 
   // Each thread bins a fixed contiguous chunk into its own histogram, so the fill below can
   // place particles without atomics and in the same order for any thread count.
@@ -44,7 +50,8 @@ void CellList<D>::build(const ParticleStore<D>& store) {
     const Index begin = n * t / nt, end = n * (t + 1) / nt;
     std::int32_t* counts = threadCounts_.data() + static_cast<std::size_t>(t) * cells;
     for (Index i = begin; i < end; ++i) {
-      const auto c = static_cast<std::int32_t>(cellOf(store, i));
+      const auto c = i < firstStatic ? static_cast<std::int32_t>(cellOf(store, i))
+                                     : boundaryCells_[static_cast<std::size_t>(i - firstStatic)];
       cellOfParticle_[static_cast<std::size_t>(i)] = c;
       ++counts[c];
     }

@@ -28,6 +28,8 @@ class CellList {
   /// Bin every particle of `store` (counting sort, OpenMP-threaded, deterministic order).
   /// Particles outside [lo, hi] are clamped into the edge cells (the caller removes escapees
   /// beforehand; clamping only keeps a stray particle from corrupting memory).
+  /// Wall and dummy particles never move: their cells are computed on the first build (and
+  /// again only if their number changes), not every step.
   void build(const ParticleStore<D>& store);
 
   /// Call f(j, x_ij, r_ij) for every j != i with r_ij < cutoff, x_ij = x_i - x_j.
@@ -50,6 +52,7 @@ class CellList {
   std::vector<std::int32_t> cellOfParticle_;
   std::vector<std::int32_t> sorted_;
   std::vector<std::int32_t> threadCounts_;  // per-thread histograms for the parallel sort
+  std::vector<std::int32_t> boundaryCells_; // cells of the wall and dummy particles, in order
 };
 
 template <int D>

@@ -33,15 +33,16 @@ template <int D>
 void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
   const Point<D> vel = toPoint<D>(b.velocity_ms);
   std::array<long, D> lo{}, hi{};  // lattice index range per axis (inclusive)
-  Point<D> origin{};
+  Point<D> origin{}, centre{};
   for (int d = 0; d < D; ++d) {
     if (b.shape == FluidBlock::Shape::Box) {
       // Cell-centred: each particle stands for the dx-wide cell around it.
       origin[d] = b.min[d] + 0.5 * dx;
       lo[d] = 0;
       hi[d] = static_cast<long>(std::floor((b.max[d] - b.min[d]) / dx + 1e-9)) - 1;
+      centre[d] = 0.5 * (b.min[d] + b.max[d]);
     } else {
-      origin[d] = b.centre[d];  // a node sits at the centre
+      origin[d] = centre[d] = b.centre[d];  // a node sits at the centre
       const long k = static_cast<long>(std::ceil(b.radius_m / dx)) + 1;
       lo[d] = -k;
       hi[d] = k;
@@ -58,8 +59,11 @@ void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
       r2 += off * off;
     }
     if (b.shape == FluidBlock::Shape::Box || r2 <= keep2) {
+      Point<D> v = vel;
+      for (int a = 0; a < D; ++a)
+        for (int c = 0; c < D; ++c) v[a] += b.velocityGradient_1s[a][c] * (pos[c] - centre[c]);
       out.position.push_back(pos);
-      out.velocity.push_back(vel);
+      out.velocity.push_back(v);
     }
     int d = 0;
     for (; d < D; ++d) {

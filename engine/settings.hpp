@@ -62,7 +62,10 @@ struct FluidBlock {
   Vec3 min = {0, 0, 0}, max = {0, 0, 0};  ///< Box corners
   Vec3 centre = {0, 0, 0};                ///< Ball centre (a lattice node sits here)
   double radius_m = 0.0;                  ///< Ball radius; nodes with r <= R + dx/4 are kept
-  Vec3 velocity_ms = {0, 0, 0};           ///< initial velocity of every particle
+  Vec3 velocity_ms = {0, 0, 0};           ///< initial velocity at the block's centre
+  /// Initial velocity gradient (1/s), row a = dv_a/dx_b: v(x) = velocity + G (x - centre), with
+  /// the centre of a box at its middle. Zero for a uniform velocity.
+  std::array<Vec3, 3> velocityGradient_1s = {};
 };
 
 /// A rigid, fixed wall: one row of wall particles on the surface, dummy layers behind it.

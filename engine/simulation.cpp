@@ -52,8 +52,12 @@ std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleSt
 
 template <int D>
 Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store)
+    : Simulation(settings, std::move(store), resolveScheme(settings, store.nWall > 0)) {}
+
+template <int D>
+Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, const Scheme& scheme)
     : settings_(settings),
-      scheme_(resolveScheme(settings, store.nWall > 0)),
+      scheme_(scheme),
       store_(std::move(store)),
       h_(settings.numerics.smoothingRatio * settings.numerics.spacing_m),
       eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma) {
@@ -76,26 +80,31 @@ template <int D>
 template <class Kernel>
 void Simulation<D>::chooseForces(const Kernel& kernel) {
   const PhysicsSettings& ph = settings_.physics;
-  const kernels::MonaghanViscosity av{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_};
-  // One dispatch per run over the compile-time policies; nothing is decided inside the loops.
-  const kernels::LaplacianViscosity lap{ph.viscosity_Pas, h_};
-  using NoAv = kernels::NoArtificialViscosity;
-  using Av = kernels::MonaghanViscosity;
-  using NoLap = kernels::NoLaplacianViscosity;
-  using Lap = kernels::LaplacianViscosity;
-  const int viscous = scheme_.stress ? 1 : (scheme_.laplacianViscosity ? 2 : 0);
-  switch (viscous * 2 + (scheme_.artificialViscosity ? 1 : 0)) {
-    case 0: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, false>(kernel, {}, NoLap{}); }; break;
-    case 1: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, false>(kernel, av, NoLap{}); }; break;
-    case 2: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, true>(kernel, {}, NoLap{}); }; break;
-    case 3: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, true>(kernel, av, NoLap{}); }; break;
-    case 4: forces_ = [=](Simulation& s) { s.runForces<Kernel, NoAv, false>(kernel, {}, lap); }; break;
-    default: forces_ = [=](Simulation& s) { s.runForces<Kernel, Av, false>(kernel, av, lap); }; break;
-  }
+  // One dispatch per run over the compile-time terms; nothing is decided inside the loops.
+  // Each level picks one term's policy and hands it on; the innermost stores the instantiation.
+  auto withGravity = [&](auto stress, auto visc, auto laplacian) {
+    constexpr bool kStress = decltype(stress)::value;
+    if (scheme_.gravity)
+      forces_ = [=](Simulation& s) { s.runForces<kStress, true>(kernel, visc, laplacian); };
+    else
+      forces_ = [=](Simulation& s) { s.runForces<kStress, false>(kernel, visc, laplacian); };
+  };
+  auto withViscous = [&](auto visc) {
+    if (scheme_.stress)
+      withGravity(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
+    else if (scheme_.laplacianViscosity)
+      withGravity(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
+    else
+      withGravity(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
+  };
+  if (scheme_.artificialViscosity)
+    withViscous(kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
+  else
+    withViscous(kernels::NoArtificialViscosity{});
 }
 
 template <int D>
-template <class Kernel, class Visc, bool kStress, class Laplacian>
+template <bool kStress, bool kGravity, class Kernel, class Visc, class Laplacian>
 void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian) {
   const Vec3& g = settings_.physics.gravity_ms2;
   {
@@ -126,7 +135,7 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   }
   {
     ScopedTimer t(times_.momentum);
-    momentumPass<D, kStress>(store_, *cells_, kernel, visc, laplacian, g);
+    momentumPass<D, kStress, kGravity>(store_, *cells_, kernel, visc, laplacian, g);
   }
   if (scheme_.energy) {
     ScopedTimer t(times_.energy);

@@ -45,8 +45,12 @@ struct PassTimes {
 template <int D>
 class Simulation {
  public:
-  /// Takes the scene's particles; computes the derivatives of the initial state.
+  /// Takes the scene's particles; computes the derivatives of the initial state. The scheme
+  /// (which passes and terms run) follows from the settings.
   Simulation(const Settings& settings, ParticleStore<D> store);
+  /// The same with the scheme given, e.g. a term forced on with a zero coefficient (tests and
+  /// benchmarks compare that against the term switched off).
+  Simulation(const Settings& settings, ParticleStore<D> store, const Scheme& scheme);
 
   const ParticleStore<D>& store() const { return store_; }
   const Settings& settings() const { return settings_; }
@@ -78,7 +82,7 @@ class Simulation {
   std::unique_ptr<CellList<D>> cells_;
   /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
   std::function<void(Simulation&)> forces_;
-  template <class Kernel, class Visc, bool kStress, class Laplacian>
+  template <bool kStress, bool kGravity, class Kernel, class Visc, class Laplacian>
   void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian);
   template <class Kernel>
   void chooseForces(const Kernel& kernel);

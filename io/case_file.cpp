@@ -254,6 +254,30 @@ class TableReader {
 
   /// An array of `dim` numbers; with the dimension unknown (already reported), 2 or 3 pass.
   /// Components beyond the dimension are zero.
+  /// An optional dim x dim matrix written as `dim` rows of `dim` numbers.
+  std::optional<std::array<Vec3, 3>> matrix(std::string_view key, std::string_view unit, int dim) {
+    const toml::node* n = get(key);
+    if (!n) return std::nullopt;
+    const auto* rows = n->as_array();
+    bool ok = rows != nullptr && rows->size() == static_cast<std::size_t>(dim);
+    std::array<Vec3, 3> m{};
+    for (int a = 0; ok && a < dim; ++a) {
+      const auto* row = rows->get(static_cast<std::size_t>(a))->as_array();
+      ok = row != nullptr && row->size() == static_cast<std::size_t>(dim);
+      for (int b = 0; ok && b < dim; ++b) {
+        const auto v = asNumber(*row->get(static_cast<std::size_t>(b)));
+        ok = v.has_value() && std::isfinite(*v);
+        if (ok) m[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = *v;
+      }
+    }
+    if (!ok) {
+      fail(key, "", fmt::format("must be {} rows of {} finite numbers{}, row a holding dv_a/dx_b", dim,
+                                dim, unitNote(unit)));
+      return std::nullopt;
+    }
+    return m;
+  }
+
   std::optional<Vec3> vector(std::string_view key, std::string_view unit, std::optional<int> dim,
                              Need need) {
     const toml::node* n = get(key);
@@ -615,12 +639,15 @@ class CaseValidator {
         Need::Required);
     FluidBlock b;
     b.velocity_ms = r.vector("velocity", "m/s", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
+    if (dim_) {
+      if (auto g = r.matrix("velocity_gradient", "1/s", *dim_)) b.velocityGradient_1s = *g;
+    }
 
     bool geometryOk = false;
     Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // bounding box
     std::optional<ShapeKeys> keys;
     if (kind == Kind::Box) {
-      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity"}};
+      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity", "velocity_gradient"}};
       b.shape = FluidBlock::Shape::Box;
       const auto mn = r.vector("min", "m", dim_, Need::Required);
       const auto mx = r.vector("max", "m", dim_, Need::Required);
@@ -633,7 +660,7 @@ class CaseValidator {
       }
     } else if (kind) {
       const bool disc = *kind == Kind::Disc;
-      keys = ShapeKeys{disc ? "disc" : "sphere", {"shape", "centre", "radius", "velocity"}};
+      keys = ShapeKeys{disc ? "disc" : "sphere", {"shape", "centre", "radius", "velocity", "velocity_gradient"}};
       bool dimOk = true;
       if (dim_ && disc && *dim_ != 2) {
         r.fail("shape", "",
@@ -657,7 +684,7 @@ class CaseValidator {
         }
       }
     }
-    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity"}, keys);
+    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity", "velocity_gradient"}, keys);
     r.reportUnknown();
 
     if (geometryOk) {

@@ -35,7 +35,7 @@ double interiorAcceleration(double smoothingRatio, const Laplacian& laplacian) {
     s.activate(Field::NoSlipVelocity);
     wallVelocityPass(s, cells, kernel);  // no walls here: copies vPred
   }
-  momentumPass<2, kStress>(s, cells, kernel, kernels::NoArtificialViscosity{}, laplacian, Vec3{0, 0, 0});
+  momentumPass<2, kStress, false>(s, cells, kernel, kernels::NoArtificialViscosity{}, laplacian, Vec3{0, 0, 0});
   // Mean over the particles at least 3 h from every edge of the block (full kernel support
   // for the gradient and again for the divergence).
   double sum = 0;

@@ -1,0 +1,123 @@
+// BM_Step: one whole time step, on the drop-impact scene with each term switched off in turn
+// (issue: skip what a scene doesn't need), and on the elliptical drop (no walls, no gravity, no
+// viscosity) at the same particle count. Items = particles advanced; per-pass seconds per step
+// are reported as counters so the table can set "term off" savings against the term's own cost.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "engine/scene_builder.hpp"
+#include "engine/simulation.hpp"
+
+using namespace sph;
+
+namespace {
+
+/// The paper's drop (dx = 0.2 mm, 7957 fluid particles) lowered onto the wall, so that every
+/// pass has work to do: the wall pass sees fluid, the wall pairs are in the loops.
+Settings dropScene() {
+  Settings st;
+  st.dimension = 2;
+  st.physics.density_kgm3 = 1000.0;
+  st.physics.soundSpeed_ms = 20.0;
+  st.physics.viscosity_Pas = 4.0;
+  st.physics.avAlpha = 0.05;
+  st.physics.gravity_ms2 = {0.0, -9.81, 0.0};
+  st.numerics.spacing_m = 2e-4;
+  st.numerics.smoothingRatio = 1.3;
+  st.domain.min = {-0.05, -0.002, 0.0};
+  st.domain.max = {0.05, 0.06, 0.0};
+  FluidBlock disc;
+  disc.shape = FluidBlock::Shape::Ball;
+  disc.centre = {0.0, 0.0103, 0.0};  // bottom particle 1.5 dx above the wall row
+  disc.radius_m = 0.01;
+  disc.velocity_ms = {0.0, -1.0, 0.0};
+  st.fluids.push_back(disc);
+  WallSpec wall;
+  wall.from = {-0.04, 0.0, 0.0};
+  wall.to = {0.04, 0.0, 0.0};
+  wall.normal = {0.0, 1.0, 0.0};
+  st.walls.push_back(wall);
+  return st;
+}
+
+/// Run steps of a scene; `edit` switches terms off in the settings before the scheme is chosen.
+void runSteps(benchmark::State& state, const std::function<void(Settings&)>& edit) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  Settings st = dropScene();
+  edit(st);
+  Simulation<2> sim(st, buildScene<2>(st));
+  const double dt = sim.nextStep();
+  const PassTimes before = sim.passTimes();
+  for (auto _ : state) sim.advance(dt);
+  const auto steps = static_cast<double>(state.iterations());
+  const PassTimes& t = sim.passTimes();
+  const auto perStep = [&](double PassTimes::*m) {
+    return benchmark::Counter((t.*m - before.*m) / steps);
+  };
+  state.SetItemsProcessed(state.iterations() * sim.store().size());
+  state.counters["particles"] = static_cast<double>(sim.store().size());
+  state.counters["fluid"] = static_cast<double>(sim.store().nFluid);
+  state.counters["s_cell_list"] = perStep(&PassTimes::cellList);
+  state.counters["s_eos"] = perStep(&PassTimes::equationOfState);
+  state.counters["s_wall_pressure"] = perStep(&PassTimes::wallPressure);
+  state.counters["s_velocity_gradient"] = perStep(&PassTimes::velocityGradient);
+  state.counters["s_wall_stress"] = perStep(&PassTimes::wallStress);
+  state.counters["s_continuity"] = perStep(&PassTimes::continuity);
+  state.counters["s_momentum"] = perStep(&PassTimes::momentum);
+  state.counters["s_energy"] = perStep(&PassTimes::energy);
+  state.counters["s_integrate"] = perStep(&PassTimes::integrate);
+}
+
+void BM_Step_Drop(benchmark::State& s) { runSteps(s, [](Settings&) {}); }
+void BM_Step_Drop_NoEnergy(benchmark::State& s) {
+  runSteps(s, [](Settings& st) { st.physics.computeEnergy = false; });
+}
+void BM_Step_Drop_NoArtificialViscosity(benchmark::State& s) {
+  runSteps(s, [](Settings& st) { st.physics.avAlpha = 0.0; });
+}
+void BM_Step_Drop_NoViscosity(benchmark::State& s) {
+  runSteps(s, [](Settings& st) { st.physics.viscosity_Pas = 0.0; });
+}
+void BM_Step_Drop_NoGravity(benchmark::State& s) {
+  runSteps(s, [](Settings& st) { st.physics.gravity_ms2 = {0.0, 0.0, 0.0}; });
+}
+/// The drop with the wall removed: the same fluid particles, no wall/dummy particles or pass.
+void BM_Step_Drop_NoWalls(benchmark::State& s) {
+  runSteps(s, [](Settings& st) {
+    st.walls.clear();
+    st.domain.min[1] = -0.05;  // room to fall through where the wall was
+  });
+}
+/// The elliptical drop's scheme (no walls, gravity, viscosity, energy or artificial viscosity)
+/// on the same 7957-particle disc, started with u = -100 x, v = 100 y scaled to this size.
+void BM_Step_EllipticalDrop(benchmark::State& s) {
+  runSteps(s, [](Settings& st) {
+    st.walls.clear();
+    st.physics.viscosity_Pas = 0.0;
+    st.physics.avAlpha = 0.0;
+    st.physics.gravity_ms2 = {0.0, 0.0, 0.0};
+    st.physics.computeEnergy = false;
+    st.fluids[0].velocity_ms = {0.0, 0.0, 0.0};
+    st.fluids[0].velocityGradient_1s = {Vec3{-100.0, 0.0, 0.0}, Vec3{0.0, 100.0, 0.0}, Vec3{}};
+  });
+}
+
+void threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Step_Drop)->Apply(threads);
+BENCHMARK(BM_Step_Drop_NoEnergy)->Apply(threads);
+BENCHMARK(BM_Step_Drop_NoArtificialViscosity)->Apply(threads);
+BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);
+BENCHMARK(BM_Step_Drop_NoGravity)->Apply(threads);
+BENCHMARK(BM_Step_Drop_NoWalls)->Apply(threads);
+BENCHMARK(BM_Step_EllipticalDrop)->Apply(threads);
+
+BENCHMARK_MAIN();
