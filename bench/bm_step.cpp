@@ -97,6 +97,7 @@ void BM_Step_Drop_NoWalls(benchmark::State& s) {
 void BM_Step_EllipticalDrop(benchmark::State& s) {
   runSteps(s, [](Settings& st) {
     st.walls.clear();
+    st.domain.min[1] = -0.05;  // the disc stretches along y
     st.physics.viscosity_Pas = 0.0;
     st.physics.avAlpha = 0.0;
     st.physics.gravity_ms2 = {0.0, 0.0, 0.0};
