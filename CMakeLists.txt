@@ -19,7 +19,10 @@ find_package(fmt REQUIRED)
 find_package(GTest 1.12 REQUIRED)
 find_package(benchmark 1.7 REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# -ffp-contract=off: the same arithmetic in every instantiation. Otherwise GCC fuses
+# multiply-adds differently in a pass with and without a term, and "term off" no longer equals
+# "coefficient zero" bit for bit (measured cost on the drop step: none within noise).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(SPH_NATIVE)
   add_compile_options(-march=native)
 endif()

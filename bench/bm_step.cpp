@@ -66,9 +66,7 @@ void runSteps(benchmark::State& state, const std::function<void(Settings&)>& edi
   state.counters["s_wall_pressure"] = perStep(&PassTimes::wallPressure);
   state.counters["s_velocity_gradient"] = perStep(&PassTimes::velocityGradient);
   state.counters["s_wall_stress"] = perStep(&PassTimes::wallStress);
-  state.counters["s_continuity"] = perStep(&PassTimes::continuity);
-  state.counters["s_momentum"] = perStep(&PassTimes::momentum);
-  state.counters["s_energy"] = perStep(&PassTimes::energy);
+  state.counters["s_hydro"] = perStep(&PassTimes::hydro);
   state.counters["s_integrate"] = perStep(&PassTimes::integrate);
 }
 

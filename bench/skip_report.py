@@ -11,14 +11,14 @@ import json
 import sys
 
 PASSES = ["s_cell_list", "s_eos", "s_wall_pressure", "s_velocity_gradient", "s_wall_stress",
-          "s_continuity", "s_momentum", "s_energy", "s_integrate"]
+          "s_hydro", "s_integrate"]
 # variant -> (what is off, the passes that disappear with it; None = a term inside a pass)
 VARIANTS = {
-    "BM_Step_Drop_NoEnergy": ("energy pass (physics.energy = false)", ["s_energy"]),
+    "BM_Step_Drop_NoEnergy": ("energy term (physics.energy = false), inside the hydro sweep", None),
     "BM_Step_Drop_NoViscosity": ("Newtonian stress (viscosity = 0): velocity-gradient and wall-stress passes, tau terms",
                                  ["s_velocity_gradient", "s_wall_stress"]),
-    "BM_Step_Drop_NoArtificialViscosity": ("artificial viscosity term (av_alpha = 0), inside momentum and energy", None),
-    "BM_Step_Drop_NoGravity": ("gravity term (gravity = 0), inside momentum", None),
+    "BM_Step_Drop_NoArtificialViscosity": ("artificial viscosity term (av_alpha = 0), inside the hydro sweep", None),
+    "BM_Step_Drop_NoGravity": ("gravity term (gravity = 0), inside the hydro sweep", None),
     "BM_Step_Drop_NoWalls": ("walls: no wall/dummy particles, no wall passes, no wall pairs in any loop (a free-falling drop)", None),
     "BM_Step_EllipticalDrop": ("the elliptical drop's scheme: no walls, gravity, viscosity, AV or energy", None),
 }

@@ -22,14 +22,14 @@ std::vector<std::string> Scheme::passes() const {
   if (stress) p.push_back("velocity_gradient");
   if (stress && walls) p.push_back("wall_stress");
   if (laplacianViscosity) p.push_back("wall_velocity");
-  p.push_back("continuity");
-  std::string momentum = "momentum(pressure";
-  if (stress) momentum += "+stress";
-  if (laplacianViscosity) momentum += "+laplacian_viscosity";
-  if (artificialViscosity) momentum += "+artificial_viscosity";
-  if (gravity) momentum += "+gravity";
-  p.push_back(momentum + ")");
-  if (energy) p.push_back("energy");
+  // One sweep computes continuity, momentum and energy; its terms are listed.
+  std::string hydro = "hydro(continuity+pressure";
+  if (stress) hydro += "+stress";
+  if (laplacianViscosity) hydro += "+laplacian_viscosity";
+  if (artificialViscosity) hydro += "+artificial_viscosity";
+  if (gravity) hydro += "+gravity";
+  if (energy) hydro += "+energy";
+  p.push_back(hydro + ")");
   return p;
 }
 

@@ -16,7 +16,7 @@ struct Scheme {
   bool laplacianViscosity = false;   ///< Morris pair viscosity (eta > 0, viscous_form = laplacian)
   bool artificialViscosity = false;  ///< Monaghan Pi_ij term (alpha or beta > 0)
   bool gravity = false;              ///< body force term (g != 0)
-  bool energy = false;               ///< energy pass and e field
+  bool energy = false;               ///< energy term of the hydro pass and the e field
 
   /// Pass names in the order they run each step.
   std::vector<std::string> passes() const;

@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/passes/continuity.hpp"
-#include "engine/passes/energy.hpp"
 #include "engine/passes/equation_of_state.hpp"
-#include "engine/passes/momentum.hpp"
+#include "engine/passes/hydro.hpp"
 #include "engine/passes/velocity_gradient.hpp"
 #include "engine/passes/wall_pressure.hpp"
 #include "engine/passes/wall_stress.hpp"
@@ -82,20 +80,23 @@ void Simulation<D>::chooseForces(const Kernel& kernel) {
   const PhysicsSettings& ph = settings_.physics;
   // One dispatch per run over the compile-time terms; nothing is decided inside the loops.
   // Each level picks one term's policy and hands it on; the innermost stores the instantiation.
-  auto withGravity = [&](auto stress, auto visc, auto laplacian) {
+  auto withTerms = [&](auto stress, auto visc, auto laplacian) {
     constexpr bool kStress = decltype(stress)::value;
-    if (scheme_.gravity)
-      forces_ = [=](Simulation& s) { s.runForces<kStress, true>(kernel, visc, laplacian); };
-    else
-      forces_ = [=](Simulation& s) { s.runForces<kStress, false>(kernel, visc, laplacian); };
+    const int key = (scheme_.gravity ? 1 : 0) + (scheme_.energy ? 2 : 0);
+    switch (key) {
+      case 0: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, false>>(kernel, visc, laplacian); }; break;
+      case 1: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, false>>(kernel, visc, laplacian); }; break;
+      case 2: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, true>>(kernel, visc, laplacian); }; break;
+      default: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, true>>(kernel, visc, laplacian); }; break;
+    }
   };
   auto withViscous = [&](auto visc) {
     if (scheme_.stress)
-      withGravity(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
+      withTerms(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
     else if (scheme_.laplacianViscosity)
-      withGravity(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
+      withTerms(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
     else
-      withGravity(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
+      withTerms(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
   };
   if (scheme_.artificialViscosity)
     withViscous(kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
@@ -104,8 +105,9 @@ void Simulation<D>::chooseForces(const Kernel& kernel) {
 }
 
 template <int D>
-template <bool kStress, bool kGravity, class Kernel, class Visc, class Laplacian>
+template <class Terms, class Kernel, class Visc, class Laplacian>
 void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian) {
+  constexpr bool kStress = Terms::stress;
   const Vec3& g = settings_.physics.gravity_ms2;
   {
     ScopedTimer t(times_.equationOfState);
@@ -130,16 +132,8 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
     wallVelocityPass(store_, *cells_, kernel);
   }
   {
-    ScopedTimer t(times_.continuity);
-    continuityPass(store_, *cells_, kernel);
-  }
-  {
-    ScopedTimer t(times_.momentum);
-    momentumPass<D, kStress, kGravity>(store_, *cells_, kernel, visc, laplacian, g);
-  }
-  if (scheme_.energy) {
-    ScopedTimer t(times_.energy);
-    energyPass<D, kStress>(store_, *cells_, kernel, visc, laplacian);
+    ScopedTimer t(times_.hydro);
+    hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g);
   }
 }
 

@@ -38,8 +38,8 @@ class DomainExitError : public std::runtime_error {
 
 /// Seconds spent in each pass so far (wall clock).
 struct PassTimes {
-  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0, wallVelocity = 0,
-         continuity = 0, momentum = 0, energy = 0, integrate = 0;
+  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
+         wallVelocity = 0, hydro = 0, integrate = 0;  ///< hydro: continuity + momentum + energy
 };
 
 template <int D>
@@ -82,7 +82,7 @@ class Simulation {
   std::unique_ptr<CellList<D>> cells_;
   /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
   std::function<void(Simulation&)> forces_;
-  template <bool kStress, bool kGravity, class Kernel, class Visc, class Laplacian>
+  template <class Terms, class Kernel, class Visc, class Laplacian>
   void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian);
   template <class Kernel>
   void chooseForces(const Kernel& kernel);

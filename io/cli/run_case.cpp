@@ -217,9 +217,9 @@ int runTyped(const CaseFile& c, const RunOptions& opt) {
   std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
               particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), frame, opt.outDir.c_str());
   std::printf("pass times (s): cell_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
-              "wall_stress %.2f, continuity %.2f, momentum %.2f, energy %.2f, integrate %.2f\n",
-              pt.cellList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress, pt.continuity,
-              pt.momentum, pt.energy, pt.integrate);
+              "wall_stress %.2f, wall_velocity %.2f, hydro %.2f, integrate %.2f\n",
+              pt.cellList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
+              pt.wallVelocity, pt.hydro, pt.integrate);
   if (dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", dropped);
   return exitCode;
 }

@@ -49,7 +49,7 @@ TEST(Scheme, ResolvedFromTheCase) {
   st.physics.computeEnergy = false;
   const Scheme bare = resolveScheme(st, false);
   EXPECT_FALSE(bare.walls || bare.stress || bare.artificialViscosity || bare.gravity || bare.energy);
-  EXPECT_EQ(bare.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "continuity", "momentum(pressure)"}));
+  EXPECT_EQ(bare.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "hydro(continuity+pressure)"}));
   // Unused fields are not allocated.
   Simulation<2> sim(st, buildScene<2>(st));
   EXPECT_EQ(sim.store().e.size(), 0);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/cell_list.hpp"
-#include "engine/passes/momentum.hpp"
+#include "engine/passes/hydro.hpp"
 #include "engine/passes/velocity_gradient.hpp"
 #include "engine/passes/wall_velocity.hpp"
 #include "engine/scene_builder.hpp"
@@ -35,7 +35,8 @@ double interiorAcceleration(double smoothingRatio, const Laplacian& laplacian) {
     s.activate(Field::NoSlipVelocity);
     wallVelocityPass(s, cells, kernel);  // no walls here: copies vPred
   }
-  momentumPass<2, kStress, false>(s, cells, kernel, kernels::NoArtificialViscosity{}, laplacian, Vec3{0, 0, 0});
+  hydroPass<2, HydroTerms<kStress, false, false>>(s, cells, kernel, kernels::NoArtificialViscosity{}, laplacian,
+                                                 Vec3{0, 0, 0});
   // Mean over the particles at least 3 h from every edge of the block (full kernel support
   // for the gradient and again for the divergence).
   double sum = 0;
