@@ -11,36 +11,17 @@
 
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace sph;
 
 namespace {
 
-/// The paper's drop (dx = 0.2 mm, 7957 fluid particles) lowered onto the wall, so that every
-/// pass has work to do: the wall pass sees fluid, the wall pairs are in the loops.
+/// The paper's drop (dx = 0.2 mm, 7957 fluid particles, h = 1.3 dx) lowered onto the wall, so
+/// that every pass has work to do: the wall pass sees fluid, the wall pairs are in the loops.
 Settings dropScene() {
-  Settings st;
-  st.dimension = 2;
-  st.physics.density_kgm3 = 1000.0;
-  st.physics.soundSpeed_ms = 20.0;
-  st.physics.viscosity_Pas = 4.0;
-  st.physics.avAlpha = 0.05;
-  st.physics.gravity_ms2 = {0.0, -9.81, 0.0};
-  st.numerics.spacing_m = 2e-4;
-  st.numerics.smoothingRatio = 1.3;
-  st.domain.min = {-0.05, -0.002, 0.0};
-  st.domain.max = {0.05, 0.06, 0.0};
-  FluidBlock disc;
-  disc.shape = FluidBlock::Shape::Ball;
-  disc.centre = {0.0, 0.0103, 0.0};  // bottom particle 1.5 dx above the wall row
-  disc.radius_m = 0.01;
-  disc.velocity_ms = {0.0, -1.0, 0.0};
-  st.fluids.push_back(disc);
-  WallSpec wall;
-  wall.from = {-0.04, 0.0, 0.0};
-  wall.to = {0.04, 0.0, 0.0};
-  wall.normal = {0.0, 1.0, 0.0};
-  st.walls.push_back(wall);
+  Settings st = scenes::dropImpact(2e-4);
+  st.fluids[0].centre[1] = 0.0103;  // bottom particle 1.5 dx above the wall row
   return st;
 }
 
