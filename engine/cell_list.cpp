@@ -1,4 +1,5 @@
 #include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
 
 #include <omp.h>
 
@@ -32,7 +33,7 @@ void CellList<D>::build(const ParticleStore<D>& store) {
   const Index cells = cellCount();
   cellOfParticle_.resize(static_cast<std::size_t>(n));
   sorted_.resize(static_cast<std::size_t>(n));
-  const int threads = omp_get_max_threads();
+  const int threads = n >= kMinParallelStreaming ? omp_get_max_threads() : 1;
   threadCounts_.assign(static_cast<std::size_t>(threads) * static_cast<std::size_t>(cells), 0);
   const Index firstStatic = store.nFluid;
   if (static_cast<Index>(boundaryCells_.size()) != n - firstStatic) {

@@ -11,6 +11,7 @@
 #include "engine/passes/wall_pressure.hpp"
 #include "engine/passes/wall_stress.hpp"
 #include "engine/passes/wall_velocity.hpp"
+#include "engine/parallel.hpp"
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
@@ -169,7 +170,7 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
   const bool energy = scheme_.energy;
   {
     ScopedTimer t(times_.integrate);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < n; ++i) {
       for (int d = 0; d < D; ++d) {
         const double a = s.dvdt[d][i];
@@ -189,7 +190,7 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
   {
     ScopedTimer t(times_.integrate);
     const Eigen::Index m = s.nFluid;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < m; ++i) {
       for (int d = 0; d < D; ++d) s.v[d][i] += half * s.dvdt[d][i];
       s.rho[i] += half * s.drhodt[i];

@@ -1,5 +1,7 @@
 #include "engine/time_step.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +29,7 @@ StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   const double h = settings.numerics.smoothingRatio * settings.numerics.spacing_m;
   double v2max = 0.0, a2max = 0.0;
   const Eigen::Index n = s.nFluid;
-#pragma omp parallel for schedule(static) reduction(max : v2max, a2max)
+#pragma omp parallel for schedule(static) reduction(max : v2max, a2max) if (n >= kMinParallelStreaming)
   for (Eigen::Index i = 0; i < n; ++i) {
     double v2 = 0.0, a2 = 0.0;
     for (int d = 0; d < D; ++d) {

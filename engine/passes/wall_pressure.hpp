@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
 #include "kernels/tait.hpp"
@@ -20,7 +21,7 @@ template <int D, class Kernel>
 void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
                       const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
   const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
   for (Eigen::Index w = begin; w < end; ++w) {
     double sumPW = 0.0, sumW = 0.0, hydro = 0.0;
     cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
@@ -38,7 +39,7 @@ void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
     s.rhoPred[w] = eos.density(p_w);
   }
   const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nDummy >= kMinParallelStreaming)
   for (Eigen::Index k = 0; k < nDummy; ++k) {
     const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
     s.p[dummyBegin + k] = s.p[w];

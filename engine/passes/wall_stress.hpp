@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -26,7 +27,7 @@ void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel&
   const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
   // A flat wall has L = I/2 (det 2^-D); below a tenth of that the fluid is too sparse to trust.
   const double minDet = 0.1 / (1 << D);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
   for (Eigen::Index w = begin; w < end; ++w) {
     Mat k = Mat::Zero(), L = Mat::Zero();
     cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
@@ -51,7 +52,7 @@ void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel&
     }
   }
   const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nDummy >= kMinParallelStreaming)
   for (Eigen::Index k = 0; k < nDummy; ++k) {
     const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
     for (auto& t : s.tau) t[dummyBegin + k] = t[w];

@@ -7,6 +7,7 @@
 /// vanishes on it. Continuity still sees the true wall velocity (zero). Fluid particles copy vPred.
 /// Reads x, vPred (fluid); writes vNoSlip (all particles).
 #include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -15,7 +16,7 @@ template <int D, class Kernel>
 void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
   const Eigen::Index nFluid = s.nFluid, n = s.size();
   for (int d = 0; d < D; ++d) s.vNoSlip[d].head(nFluid) = s.vPred[d].head(nFluid);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n - nFluid >= kMinParallelNeighbour)
   for (Eigen::Index b = nFluid; b < n; ++b) {
     std::array<double, D> sumVW{};
     double sumW = 0.0;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
 
 using namespace sph;
 
@@ -110,12 +111,14 @@ TEST(CellList, AllParticlesInOneCell) {
 }
 
 TEST(CellList, SameOrderForAnyThreadCount) {
+  // Above kMinParallelStreaming, so the build really runs on two threads.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<std::array<double, 2>> pts(5000);
+  std::vector<std::array<double, 2>> pts(150000);
   for (auto& p : pts) p = {u(rng), u(rng)};
   const auto s = storeFrom<2>(pts);
-  CellList<2> one({0, 0}, {1, 1}, 0.03), two({0, 0}, {1, 1}, 0.03);
+  ASSERT_GE(static_cast<Eigen::Index>(pts.size()), kMinParallelStreaming);
+  CellList<2> one({0, 0}, {1, 1}, 0.01), two({0, 0}, {1, 1}, 0.01);
   omp_set_num_threads(1);
   one.build(s);
   omp_set_num_threads(2);
