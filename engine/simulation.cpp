@@ -50,13 +50,10 @@ std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleSt
 }  // namespace
 
 template <int D>
-Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store)
-    : Simulation(settings, std::move(store), resolveScheme(settings, store.nWall > 0)) {}
-
-template <int D>
-Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, const Scheme& scheme)
+Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std::optional<Scheme> scheme)
     : settings_(settings),
-      scheme_(scheme),
+      // Members initialise in declaration order: scheme_ reads `store` before store_ takes it.
+      scheme_(scheme ? *scheme : resolveScheme(settings, store.nWall > 0)),
       store_(std::move(store)),
       h_(settings.numerics.smoothingRatio * settings.numerics.spacing_m),
       eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma) {

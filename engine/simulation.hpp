@@ -13,6 +13,7 @@
 /// and it needs one neighbour sweep per pass per step, half of a predictor-corrector.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -46,11 +47,10 @@ template <int D>
 class Simulation {
  public:
   /// Takes the scene's particles; computes the derivatives of the initial state. The scheme
-  /// (which passes and terms run) follows from the settings.
-  Simulation(const Settings& settings, ParticleStore<D> store);
-  /// The same with the scheme given, e.g. a term forced on with a zero coefficient (tests and
-  /// benchmarks compare that against the term switched off).
-  Simulation(const Settings& settings, ParticleStore<D> store, const Scheme& scheme);
+  /// (which passes and terms run) follows from the settings unless one is given, e.g. a term
+  /// forced on with a zero coefficient (tests compare that against the term switched off).
+  Simulation(const Settings& settings, ParticleStore<D> store,
+             std::optional<Scheme> scheme = std::nullopt);
 
   const ParticleStore<D>& store() const { return store_; }
   const Settings& settings() const { return settings_; }

@@ -11,6 +11,7 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
+#include "engine/passes/nearest_wall.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
 #include "kernels/tait.hpp"
@@ -38,13 +39,10 @@ void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
     s.p[w] = p_w;
     s.rhoPred[w] = eos.density(p_w);
   }
-  const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
-#pragma omp parallel for schedule(static) if (nDummy >= kMinParallelStreaming)
-  for (Eigen::Index k = 0; k < nDummy; ++k) {
-    const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
-    s.p[dummyBegin + k] = s.p[w];
-    s.rhoPred[dummyBegin + k] = s.rhoPred[w];
-  }
+  copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+    s.p[d] = s.p[w];
+    s.rhoPred[d] = s.rhoPred[w];
+  });
 }
 
 }  // namespace sph

@@ -5,7 +5,7 @@
 ///
 /// Why: with sigma = -pI + tau, the symmetric pair term sum_j m_j (tau_i/rho_i^2 + tau_j/rho_j^2)
 /// transmits a wall shear of (tau_fluid + tau_wall)/2. With tau_wall = 0 the wall drags the fluid
-/// with only half the no-slip shear (measured: 0.47 eta du/dy on a linear profile); with
+/// with only half the no-slip shear (0.49 eta du/dy on a linear profile, test_wall_shear.cpp); with
 /// tau_wall = the wall shear, the drag is right.
 /// The wall sees fluid on one side only, so its gradient is renormalised (Bonet & Lok 1999):
 ///   k_w = [ sum_f V_f (v_f - v_w) (x) grad_w W_wf ] L^-1,  L = sum_f V_f (x_f - x_w) (x) grad_w W_wf
@@ -16,6 +16,7 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
+#include "engine/passes/nearest_wall.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -51,12 +52,9 @@ void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel&
       s.tau[5][w] = tau(1, 2);
     }
   }
-  const Eigen::Index dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
-#pragma omp parallel for schedule(static) if (nDummy >= kMinParallelStreaming)
-  for (Eigen::Index k = 0; k < nDummy; ++k) {
-    const Eigen::Index w = begin + s.nearestWall[static_cast<std::size_t>(k)];
-    for (auto& t : s.tau) t[dummyBegin + k] = t[w];
-  }
+  copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+    for (auto& t : s.tau) t[d] = t[w];
+  });
 }
 
 }  // namespace sph
