@@ -10,15 +10,28 @@
 namespace sph {
 
 template <int D>
-CellList<D>::CellList(const Point& lo, const Point& hi, double cutoff_m)
-    : lo_(lo), cutoff_(cutoff_m) {
+CellList<D>::CellList(const Point& lo, const Point& hi, double cutoff_m, const Periodic& periodic)
+    : lo_(lo), cutoff_(cutoff_m), periodic_(periodic) {
   if (!(cutoff_m > 0.0)) throw std::invalid_argument("cell list: cutoff must be > 0");
-  edge_ = cutoff_m;
-  invEdge_ = 1.0 / edge_;
   Index cells = 1;
   for (int d = 0; d < D; ++d) {
     if (!(hi[d] > lo[d])) throw std::invalid_argument("cell list: empty box along axis " + std::to_string(d));
-    n_[d] = static_cast<Index>(std::floor((hi[d] - lo[d]) * invEdge_)) + 1 + 2;  // + padding
+    const double length = hi[d] - lo[d];
+    if (periodic_[d]) {
+      const auto tiles = static_cast<Index>(std::floor(length / cutoff_m));
+      if (tiles < 3)
+        throw std::invalid_argument("cell list: periodic axis " + std::to_string(d) + " is " +
+                                    std::to_string(length) + " m long, less than 3 kernel supports (" +
+                                    std::to_string(3 * cutoff_m) + " m)");
+      n_[d] = tiles + 2;  // the padding cells stay empty
+      invEdge_[d] = static_cast<double>(tiles) / length;
+      period_[d] = length;
+      halfPeriod_[d] = 0.5 * length;
+      anyPeriodic_ = true;
+    } else {
+      invEdge_[d] = 1.0 / cutoff_m;
+      n_[d] = static_cast<Index>(std::floor(length * invEdge_[d])) + 1 + 2;  // + padding
+    }
     cells *= n_[d];
   }
   if (cells > (Index{1} << 30))

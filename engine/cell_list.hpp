@@ -6,6 +6,11 @@
 /// The grid has one empty cell of padding on every side, so the 3^D block around any particle's
 /// cell is always inside the grid and the visitor needs no bounds checks. Cells are numbered
 /// x-fastest, so the three cells of a row are one contiguous range of the sorted order.
+///
+/// A periodic axis has exactly [lo, hi) as its period: its cells tile the period (edge =
+/// period / floor(period / cutoff) >= cutoff, at least 3 cells so no cell is visited twice), the
+/// neighbour cells wrap around, and x_ij is the minimum image. Particles must already lie in
+/// [lo, hi) along that axis (the simulation wraps them after each drift).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -22,8 +27,11 @@ class CellList {
   using Index = Eigen::Index;
   using Point = std::array<double, D>;
 
-  /// Grid over [lo, hi] (padded by one cell each side), cells of edge >= cutoff_m.
-  CellList(const Point& lo, const Point& hi, double cutoff_m);
+  using Periodic = std::array<bool, D>;
+
+  /// Grid over [lo, hi] (padded by one cell each side), cells of edge >= cutoff_m; axes marked
+  /// in `periodic` wrap with period hi - lo.
+  CellList(const Point& lo, const Point& hi, double cutoff_m, const Periodic& periodic = {});
 
   /// Bin every particle of `store` (counting sort, OpenMP-threaded, deterministic order).
   /// Particles outside [lo, hi] are clamped into the edge cells (the caller removes escapees
@@ -37,6 +45,7 @@ class CellList {
   void forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const;
 
   double cutoff() const { return cutoff_; }
+  bool anyPeriodic() const { return anyPeriodic_; }
   Index cellCount() const { return static_cast<Index>(cellStart_.size()) - 1; }
   const std::array<Index, D>& gridSize() const { return n_; }
   /// Particle indices in cell order; cell c holds sorted()[cellStart(c) .. cellStart(c+1)).
@@ -45,8 +54,15 @@ class CellList {
   Index cellOf(const ParticleStore<D>& s, Index i) const;
 
  private:
+  template <class F>
+  void forEachNeighborPeriodic(const ParticleStore<D>& s, Index i, F&& f) const;
+
   Point lo_;
-  double cutoff_, edge_, invEdge_;
+  double cutoff_;
+  Point invEdge_;           // per axis: a periodic axis stretches its cells to tile the period
+  Periodic periodic_;
+  bool anyPeriodic_ = false;
+  Point period_{}, halfPeriod_{};
   std::array<Index, D> n_;
   std::vector<std::int32_t> cellStart_;   // size cells + 1
   std::vector<std::int32_t> cellOfParticle_;
@@ -59,7 +75,7 @@ template <int D>
 inline Eigen::Index CellList<D>::cellOf(const ParticleStore<D>& s, Index i) const {
   Index c = 0, stride = 1;
   for (int d = 0; d < D; ++d) {
-    Index k = static_cast<Index>(std::floor((s.x[d][i] - lo_[d]) * invEdge_)) + 1;
+    Index k = static_cast<Index>(std::floor((s.x[d][i] - lo_[d]) * invEdge_[d])) + 1;
     k = k < 1 ? 1 : (k > n_[d] - 2 ? n_[d] - 2 : k);
     c += k * stride;
     stride *= n_[d];
@@ -70,6 +86,10 @@ inline Eigen::Index CellList<D>::cellOf(const ParticleStore<D>& s, Index i) cons
 template <int D>
 template <class F>
 inline void CellList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const {
+  if (anyPeriodic_) {
+    forEachNeighborPeriodic(s, i, std::forward<F>(f));
+    return;
+  }
   const double cut2 = cutoff_ * cutoff_;
   const Index c = cellOfParticle_[static_cast<std::size_t>(i)];
   Point xi;
@@ -93,6 +113,57 @@ inline void CellList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&&
   } else {
     for (Index dz = -1; dz <= 1; ++dz)
       for (Index dy = -1; dy <= 1; ++dy) visitRow(c + dy * n_[0] + dz * n_[0] * n_[1]);
+  }
+}
+
+template <int D>
+template <class F>
+void CellList<D>::forEachNeighborPeriodic(const ParticleStore<D>& s, Index i, F&& f) const {
+  const double cut2 = cutoff_ * cutoff_;
+  std::array<Index, D> k;  // cell coordinates of i (1 .. n-2 inside the padding)
+  Index c = cellOfParticle_[static_cast<std::size_t>(i)];
+  for (int d = 0; d < D; ++d) {
+    k[d] = c % n_[d];
+    c /= n_[d];
+  }
+  Point xi;
+  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  std::array<Index, D> off;
+  off.fill(-1);
+  while (true) {
+    Index cell = 0, stride = 1;
+    for (int d = 0; d < D; ++d) {
+      Index kk = k[d] + off[d];
+      if (periodic_[d]) {  // interior cells are 1 .. n-2; wrap into them
+        if (kk < 1) kk += n_[d] - 2;
+        if (kk > n_[d] - 2) kk -= n_[d] - 2;
+      }
+      cell += kk * stride;
+      stride *= n_[d];
+    }
+    const Index begin = cellStart_[static_cast<std::size_t>(cell)];
+    const Index end = cellStart_[static_cast<std::size_t>(cell + 1)];
+    for (Index q = begin; q < end; ++q) {
+      const Index j = sorted_[static_cast<std::size_t>(q)];
+      Point xij;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        double dx = xi[d] - s.x[d][j];
+        if (periodic_[d]) {
+          if (dx > halfPeriod_[d]) dx -= period_[d];
+          else if (dx < -halfPeriod_[d]) dx += period_[d];
+        }
+        xij[d] = dx;
+        r2 += dx * dx;
+      }
+      if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));
+    }
+    int d = 0;
+    for (; d < D; ++d) {
+      if (++off[d] <= 1) break;
+      off[d] = -1;
+    }
+    if (d == D) break;
   }
 }
 

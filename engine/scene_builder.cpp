@@ -1,8 +1,11 @@
 #include "engine/scene_builder.hpp"
 
+#include "kernels/tait.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
 
 namespace sph {
@@ -27,10 +30,39 @@ long intervalsFor(double length, double dx) { return std::max(1L, std::lround(le
 template <int D>
 struct FluidPoints {
   std::vector<Point<D>> position, velocity;
+  std::vector<double> pressure_Pa;  ///< initial pressure (0: at rest density rho0)
 };
 
+/// Initial pressure and velocity of a point of block b that the block's analytic fields add.
 template <int D>
-void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
+double blockPressure(const FluidBlock& b, const Point<D>& pos, Point<D>& v, const Settings& settings) {
+  const double rho0 = settings.physics.density_kgm3;
+  double p = 0.0;
+  if (b.taylorGreen) {
+    const double k = 2.0 * M_PI / (b.max[0] - b.min[0]);
+    const double x = pos[0] - b.min[0], y = pos[1] - b.min[1], U = b.taylorGreenAmplitude_ms;
+    v[0] += -U * std::cos(k * x) * std::sin(k * y);
+    v[1] += U * std::sin(k * x) * std::cos(k * y);
+    p += -0.25 * rho0 * U * U * (std::cos(2.0 * k * x) + std::cos(2.0 * k * y));
+  }
+  if (b.hydrostatic) {
+    const Vec3& g = settings.physics.gravity_ms2;
+    double g2 = 0.0, gDotX = 0.0, top = 0.0;
+    for (int d = 0; d < D; ++d) {
+      g2 += g[d] * g[d];
+      gDotX += g[d] * pos[d];
+      top += g[d] * (g[d] > 0 ? b.min[d] : b.max[d]);  // the corner furthest against g
+    }
+    const double gNorm = std::sqrt(g2);
+    // The surface is the block's top face, where its cells end (half a spacing above the top row).
+    if (gNorm > 0) p += rho0 * (gDotX - top);
+  }
+  return p;
+}
+
+template <int D>
+void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, const Settings& settings) {
+  const double dx = settings.numerics.spacing_m;
   const Point<D> vel = toPoint<D>(b.velocity_ms);
   std::array<long, D> lo{}, hi{};  // lattice index range per axis (inclusive)
   Point<D> origin{}, centre{};
@@ -62,6 +94,7 @@ void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
       Point<D> v = vel;
       for (int a = 0; a < D; ++a)
         for (int c = 0; c < D; ++c) v[a] += b.velocityGradient_1s[a][c] * (pos[c] - centre[c]);
+      out.pressure_Pa.push_back(blockPressure<D>(b, pos, v, settings));
       out.position.push_back(pos);
       out.velocity.push_back(v);
     }
@@ -78,6 +111,7 @@ void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, double dx) {
 template <int D>
 struct WallPoints {
   std::vector<Point<D>> wall, dummy;
+  Point<D> velocity{};  ///< the wall's surface velocity, carried by all its particles
 };
 
 template <int D>
@@ -170,6 +204,32 @@ double distance2(const Point<D>& a, const Point<D>& b) {
   return r2;
 }
 
+/// Brings points into [min, max) along the periodic axes and drops the ones that land on a
+/// point already there (a wall's two ends, or dummy rows run past them, meet across the period).
+template <int D>
+void wrapPeriodic(std::vector<Point<D>>& points, const DomainSettings& domain, double dx) {
+  bool any = false;
+  for (int d = 0; d < D; ++d) any = any || domain.periodic[d];
+  if (!any) return;
+  std::set<std::array<long long, D>> seen;
+  std::vector<Point<D>> kept;
+  kept.reserve(points.size());
+  for (Point<D> p : points) {
+    std::array<long long, D> key;
+    for (int d = 0; d < D; ++d) {
+      if (domain.periodic[d]) {
+        const double period = domain.max[d] - domain.min[d];
+        p[d] -= period * std::floor((p[d] - domain.min[d]) / period);
+        // Round-off can leave a point a hair below max: that is the min face.
+        if (p[d] >= domain.max[d] - 1e-9 * dx) p[d] -= period;
+      }
+      key[d] = std::llround(p[d] / (1e-6 * dx));
+    }
+    if (seen.insert(key).second) kept.push_back(p);
+  }
+  points = std::move(kept);
+}
+
 }  // namespace
 
 int dummyLayers(const WallSpec& wall, const Settings& settings) {
@@ -184,7 +244,13 @@ ParticleStore<D> buildScene(const Settings& settings) {
   const double rho0 = settings.physics.density_kgm3;
   const double mass = rho0 * std::pow(dx, D);
   FluidPoints<D> fluid;
-  for (const FluidBlock& b : settings.fluids) addFluidBlock(fluid, b, dx);
+  for (const FluidBlock& b : settings.fluids) addFluidBlock(fluid, b, settings);
+  for (Point<D>& p : fluid.position)  // e.g. a disc placed across a periodic face
+    for (int d = 0; d < D; ++d)
+      if (settings.domain.periodic[d]) {
+        const double period = settings.domain.max[d] - settings.domain.min[d];
+        p[d] -= period * std::floor((p[d] - settings.domain.min[d]) / period);
+      }
   if (fluid.position.empty())
     throw SceneError("numerics.spacing = " + std::to_string(dx) + " m leaves no fluid particle");
 
@@ -196,6 +262,9 @@ ParticleStore<D> buildScene(const Settings& settings) {
       case WallSpec::Shape::Rectangle: walls.push_back(rectanglePoints<D>(w, dx, layers)); break;
       case WallSpec::Shape::Box: walls.push_back(boxPoints<D>(w, dx, layers)); break;
     }
+    walls.back().velocity = toPoint<D>(w.velocity_ms);
+    wrapPeriodic<D>(walls.back().wall, settings.domain, dx);
+    wrapPeriodic<D>(walls.back().dummy, settings.domain, dx);
   }
   Eigen::Index nWall = 0, nDummy = 0;
   for (const auto& w : walls) {
@@ -215,9 +284,15 @@ ParticleStore<D> buildScene(const Settings& settings) {
     }
     ++i;
   };
-  for (std::size_t k = 0; k < fluid.position.size(); ++k) place(fluid.position[k], &fluid.velocity[k]);
+  const kernels::Tait eos(rho0, settings.physics.soundSpeed_ms, settings.physics.gamma,
+                          settings.physics.backgroundPressure_Pa);
+  for (std::size_t k = 0; k < fluid.position.size(); ++k) {
+    if (fluid.pressure_Pa[k] != 0.0)
+      s.rho[i] = s.rhoPred[i] = eos.density(fluid.pressure_Pa[k] + settings.physics.backgroundPressure_Pa);
+    place(fluid.position[k], &fluid.velocity[k]);
+  }
   for (const auto& w : walls)
-    for (const auto& p : w.wall) place(p, nullptr);
+    for (const auto& p : w.wall) place(p, &w.velocity);
   // Each dummy copies the pressure of the nearest wall particle of its own wall.
   s.nearestWall.reserve(static_cast<std::size_t>(nDummy));
   std::int32_t wallOffset = 0;
@@ -229,7 +304,7 @@ ParticleStore<D> buildScene(const Settings& settings) {
         const double r2 = distance2<D>(p, w.wall[k]);
         if (r2 < bestR2) { bestR2 = r2; best = static_cast<std::int32_t>(k); }
       }
-      place(p, nullptr);
+      place(p, &w.velocity);
       s.nearestWall.push_back(wallOffset + best);
     }
     wallOffset += static_cast<std::int32_t>(w.wall.size());

@@ -27,6 +27,7 @@ struct PhysicsSettings {
   double density_kgm3 = 1000.0;       ///< rho0, reference density
   double soundSpeed_ms = 20.0;        ///< c0, numerical speed of sound
   double gamma = 7.0;                 ///< Tait exponent
+  double backgroundPressure_Pa = 0.0; ///< added to the Tait pressure (no free surface only)
   double viscosity_Pas = 0.0;         ///< dynamic viscosity eta (Newtonian stress)
   ViscousForm viscousForm = ViscousForm::StressTensor;
   double avAlpha = 0.0;               ///< Monaghan artificial viscosity alpha
@@ -53,6 +54,9 @@ struct DomainSettings {
   Vec3 min = {0, 0, 0};
   Vec3 max = {0, 0, 0};
   ExitPolicy onExit = ExitPolicy::Error;
+  /// Axes that wrap around with period max - min (fluid leaving one face re-enters the other;
+  /// neighbours see each other across it). On a periodic axis onExit does not apply.
+  std::array<bool, 3> periodic = {false, false, false};
 };
 
 /// A block of fluid on a square/cubic lattice with spacing dx.
@@ -63,6 +67,14 @@ struct FluidBlock {
   Vec3 centre = {0, 0, 0};                ///< Ball centre (a lattice node sits here)
   double radius_m = 0.0;                  ///< Ball radius; nodes with r <= R + dx/4 are kept
   Vec3 velocity_ms = {0, 0, 0};           ///< initial velocity at the block's centre
+  /// Taylor-Green vortex (2D box, period = the box's x width L, amplitude U, x from box.min):
+  ///   u = -U cos(kx) sin(ky), v = U sin(kx) cos(ky), p = -rho0 U^2/4 (cos 2kx + cos 2ky), k = 2 pi/L
+  /// added to `velocity`, with the density that gives this p.
+  bool taylorGreen = false;
+  double taylorGreenAmplitude_ms = 0.0;
+  /// Start at rest in hydrostatic balance: p = rho0 |g| depth below the block's top face (the
+  /// face facing against gravity), and the density that gives it. Box only.
+  bool hydrostatic = false;
   /// Initial velocity gradient (1/s), row a = dv_a/dx_b: v(x) = velocity + G (x - centre), with
   /// the centre of a box at its middle. Zero for a uniform velocity.
   std::array<Vec3, 3> velocityGradient_1s = {};
@@ -80,6 +92,9 @@ struct WallSpec {
   /// Box faces left open, bit 2*axis (min face) or 2*axis+1 (max face), e.g. an open-top tank.
   std::uint32_t openFaces = 0;
   int layers = 0;                         ///< dummy layers; 0 = enough to cover the kernel support
+  /// Surface velocity of the wall, tangential to it (a sliding plate or belt, e.g. Couette flow):
+  /// its particles carry this velocity but stay where they are.
+  Vec3 velocity_ms = {0, 0, 0};
 };
 
 /// Everything the engine needs to build and advance one scene.

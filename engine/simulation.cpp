@@ -31,7 +31,8 @@ class ScopedTimer {
   double start_;
 };
 
-/// The cell grid must hold the domain box and every wall/dummy particle (which may lie outside it).
+/// The cell grid must hold the domain box and every wall/dummy particle (which may lie outside it);
+/// along a periodic axis it is exactly the period.
 template <int D>
 std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleStore<D>& s,
                                                                 const Settings& settings) {
@@ -39,6 +40,7 @@ std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleSt
   for (int d = 0; d < D; ++d) {
     lo[d] = settings.domain.min[d];
     hi[d] = settings.domain.max[d];
+    if (settings.domain.periodic[d]) continue;
     for (Eigen::Index i = s.wallBegin(); i < s.size(); ++i) {
       lo[d] = std::min(lo[d], s.x[d][i]);
       hi[d] = std::max(hi[d], s.x[d][i]);
@@ -56,7 +58,8 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
       scheme_(scheme ? *scheme : resolveScheme(settings, store.nWall > 0)),
       store_(std::move(store)),
       h_(settings.numerics.smoothingRatio * settings.numerics.spacing_m),
-      eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma) {
+      eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma,
+           settings.physics.backgroundPressure_Pa) {
   if (scheme_.stress) store_.activate(Field::Stress);
   if (scheme_.laplacianViscosity) store_.activate(Field::NoSlipVelocity);
   if (scheme_.energy) {
@@ -64,7 +67,9 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
     store_.activate(Field::EnergyRate);
   }
   const auto [lo, hi] = gridBox(store_, settings_);
-  cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_);
+  typename CellList<D>::Periodic periodic{};
+  for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
+  cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_, periodic);
   switch (scheme_.kernel) {
     case KernelType::CubicSpline: chooseForces(kernels::CubicSpline<D>(h_)); break;
     case KernelType::WendlandC2: chooseForces(kernels::WendlandC2<D>(h_)); break;
@@ -202,10 +207,17 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
 template <int D>
 std::vector<std::int64_t> Simulation<D>::handleEscapees() {
   ParticleStore<D>& s = store_;
+  const DomainSettings& box = settings_.domain;
   std::vector<Eigen::Index> out;
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
     bool inside = true;
     for (int d = 0; d < D; ++d) {
+      if (box.periodic[d]) {
+        // A step moves a particle far less than a period, so one shift brings it back.
+        const double period = box.max[d] - box.min[d];
+        if (s.x[d][i] >= box.max[d]) s.x[d][i] -= period;
+        else if (s.x[d][i] < box.min[d]) s.x[d][i] += period;
+      }
       const double xd = s.x[d][i];
       // Written so that NaN counts as outside.
       if (!(xd >= settings_.domain.min[d] && xd <= settings_.domain.max[d])) inside = false;

@@ -476,6 +476,8 @@ class CaseValidator {
     if (auto v = r.number("density", "kg/m^3", Need::Required, kPositive)) p.density_kgm3 = *v;
     if (auto v = r.number("sound_speed", "m/s", Need::Required, kPositive)) p.soundSpeed_ms = *v;
     p.gamma = r.number("gamma", "", Need::Optional, kPositive).value_or(7.0);
+    p.backgroundPressure_Pa =
+        r.number("background_pressure", "Pa", Need::Optional, kNonNegative).value_or(0.0);
     p.viscosity_Pas = r.number("viscosity", "Pa s", Need::Optional, kNonNegative).value_or(0.0);
     p.viscousForm = r.choice<ViscousForm>("viscous_form",
                                           {{"stress_tensor", ViscousForm::StressTensor},
@@ -562,7 +564,52 @@ class CaseValidator {
                                     {{"drop", ExitPolicy::Drop}, {"error", ExitPolicy::Error}},
                                     Need::Optional)
                    .value_or(ExitPolicy::Error);
+    readPeriodic(r, d);
     r.reportUnknown();
+  }
+
+  /// domain.periodic = ["x", ...]: each period must hold whole spacings (the lattice must join
+  /// up across it) and at least 3 kernel supports (so the cell list wraps without overlap).
+  void readPeriodic(TableReader& r, DomainSettings& d) {
+    const toml::node* n = r.get("periodic");
+    if (!n || !dim_) return;
+    const auto* a = n->as_array();
+    bool ok = a != nullptr;
+    std::array<bool, 3> axes{};
+    if (a) {
+      for (const auto& e : *a) {
+        const auto* name = e.as_string();
+        const auto* end = kAxisNames + *dim_;
+        const auto* it = name ? std::find(kAxisNames, end, name->get()) : end;
+        if (it == end) ok = false;
+        else axes[static_cast<std::size_t>(it - kAxisNames)] = true;
+      }
+    }
+    if (!ok) {
+      std::string list;
+      for (int f = 0; f < *dim_; ++f) list += (f ? ", " : "") + tomlQuoted(kAxisNames[f]);
+      r.fail("periodic", "", fmt::format("must be an array of axis names among {}", list));
+      return;
+    }
+    d.periodic = axes;
+    if (!domainOk_ || !spacing_) return;
+    const double support = 2.0 * settings().numerics.smoothingRatio * *spacing_;
+    for (int a = 0; a < *dim_; ++a) {
+      if (!axes[a]) continue;
+      const double period = d.max[a] - d.min[a];
+      const double cells = period / *spacing_;
+      if (std::abs(cells - std::round(cells)) > 1e-6 * cells) {
+        r.fail("periodic", "",
+               fmt::format("the period along {} (domain.max - domain.min = {} m) must be a whole "
+                           "number of numerics.spacing = {} m (it is {} spacings)",
+                           kAxisNames[a], rounded(period), plain(*spacing_), rounded(cells)));
+      } else if (period < 3.0 * support) {
+        r.fail("periodic", "",
+               fmt::format("the period along {} ({} m) must be at least 3 kernel supports "
+                           "(3 x 2h = {} m)",
+                           kAxisNames[a], rounded(period), rounded(3.0 * support)));
+      }
+    }
   }
 
   void readOutput(const toml::table& t) {
@@ -647,7 +694,8 @@ class CaseValidator {
     Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // bounding box
     std::optional<ShapeKeys> keys;
     if (kind == Kind::Box) {
-      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity", "velocity_gradient"}};
+      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity", "velocity_gradient",
+                                   "taylor_green_amplitude", "hydrostatic"}};
       b.shape = FluidBlock::Shape::Box;
       const auto mn = r.vector("min", "m", dim_, Need::Required);
       const auto mx = r.vector("max", "m", dim_, Need::Required);
@@ -658,6 +706,15 @@ class CaseValidator {
         lo = *mn;
         hi = *mx;
       }
+      if (auto u = r.number("taylor_green_amplitude", "m/s", Need::Optional, kPositive)) {
+        b.taylorGreen = true;
+        b.taylorGreenAmplitude_ms = *u;
+        if (dim_ && *dim_ != 2) r.fail("taylor_green_amplitude", "m/s", "needs case.dimension = 2");
+      }
+      b.hydrostatic = r.boolean("hydrostatic").value_or(false);
+      const Vec3& g = settings().physics.gravity_ms2;
+      if (b.hydrostatic && norm(g) == 0.0)
+        r.fail("hydrostatic", "", "needs a non-zero physics.gravity (the depth is measured along it)");
     } else if (kind) {
       const bool disc = *kind == Kind::Disc;
       keys = ShapeKeys{disc ? "disc" : "sphere", {"shape", "centre", "radius", "velocity", "velocity_gradient"}};
@@ -684,7 +741,9 @@ class CaseValidator {
         }
       }
     }
-    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity", "velocity_gradient"}, keys);
+    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity", "velocity_gradient",
+                          "taylor_green_amplitude", "hydrostatic"},
+                      keys);
     r.reportUnknown();
 
     if (geometryOk) {
@@ -772,7 +831,7 @@ class CaseValidator {
 
     std::optional<ShapeKeys> keys;
     if (kind == Kind::Segment) {
-      keys = ShapeKeys{"segment", {"shape", "from", "to", "normal", "layers"}};
+      keys = ShapeKeys{"segment", {"shape", "from", "to", "normal", "layers", "velocity"}};
       w.shape = WallSpec::Shape::Segment;
       if (dim_ && *dim_ != 2) {
         r.fail("shape", "",
@@ -804,7 +863,7 @@ class CaseValidator {
         w.normal = normalised(*normal);
       }
     } else if (kind == Kind::Rectangle) {
-      keys = ShapeKeys{"rectangle", {"shape", "origin", "edge_u", "edge_v", "normal", "layers"}};
+      keys = ShapeKeys{"rectangle", {"shape", "origin", "edge_u", "edge_v", "normal", "layers", "velocity"}};
       w.shape = WallSpec::Shape::Rectangle;
       if (dim_ && *dim_ != 3) {
         r.fail("shape", "",
@@ -845,8 +904,19 @@ class CaseValidator {
       ordered(r, mn, mx, "m");
       w.openFaces = readOpenFaces(r);
     }
+    if (kind == Kind::Segment || kind == Kind::Rectangle) {
+      if (auto v = r.vector("velocity", "m/s", dim_, Need::Optional)) {
+        w.velocity_ms = *v;
+        // The wall's particles stay put, so only a sliding (tangential) motion is consistent.
+        if (norm(w.normal) > 0.0 && norm(*v) > 0.0 && !perpendicular(w.normal, *v))
+          r.fail("velocity", "m/s",
+                 fmt::format("must be tangential to the wall, i.e. perpendicular to {} (a wall "
+                             "moving along its normal is not supported)",
+                             r.keyPath("normal")));
+      }
+    }
     rejectForeignKeys(r, {"shape", "from", "to", "normal", "origin", "edge_u", "edge_v", "min",
-                          "max", "open", "layers"},
+                          "max", "open", "layers", "velocity"},
                       keys);
     r.reportUnknown();
     settings().walls.push_back(w);

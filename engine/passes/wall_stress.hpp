@@ -11,7 +11,8 @@
 ///   k_w = [ sum_f V_f (v_f - v_w) (x) grad_w W_wf ] L^-1,  L = sum_f V_f (x_f - x_w) (x) grad_w W_wf
 /// over fluid neighbours f, exact for a linear velocity profile. Where L is nearly singular
 /// (a wall particle with few fluid neighbours, e.g. at a contact line) tau_w = 0.
-/// Reads x, vPred, m, rhoPred (fluid); writes tau (wall and dummy ranges).
+/// Reads x, vPred, m, rhoPred (fluid), vPred (wall: its surface velocity); writes tau (wall and
+/// dummy ranges).
 #include <Eigen/Dense>
 
 #include "engine/cell_list.hpp"
@@ -36,7 +37,7 @@ void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel&
       const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) {
-          k(a, b) += s.vPred[a][f] * x_wf[b] * g;  // the wall's own velocity is zero
+          k(a, b) += (s.vPred[a][f] - s.vPred[a][w]) * x_wf[b] * g;
           L(a, b) -= x_wf[a] * x_wf[b] * g;        // x_f - x_w = -x_wf
         }
     });

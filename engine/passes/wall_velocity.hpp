@@ -3,9 +3,10 @@
 /// @brief wallVelocityPass: the no-slip velocity that wall and dummy particles present to the
 /// Laplacian viscosity (Morris et al. 1997; Adami et al. 2012, eq. 22-23):
 ///   v~_b = sum_f v_f W_bf / sum_f W_bf  (fluid neighbours f),   v_b = 2 v_wall - v~_b
-/// with v_wall = 0 (fixed walls), so the velocity extends through the wall antisymmetrically and
-/// vanishes on it. Continuity still sees the true wall velocity (zero). Fluid particles copy vPred.
-/// Reads x, vPred (fluid); writes vNoSlip (all particles).
+/// with v_wall the wall's surface velocity (its particles' v), so the velocity extends through
+/// the wall antisymmetrically about v_wall. Continuity still sees the true wall velocity.
+/// Fluid particles copy vPred.
+/// Reads x, vPred; writes vNoSlip (all particles).
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
@@ -26,7 +27,8 @@ void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
       for (int d = 0; d < D; ++d) sumVW[d] += s.vPred[d][f] * W;
       sumW += W;
     });
-    for (int d = 0; d < D; ++d) s.vNoSlip[d][b] = sumW > 0.0 ? -sumVW[d] / sumW : 0.0;
+    for (int d = 0; d < D; ++d)
+      s.vNoSlip[d][b] = sumW > 0.0 ? 2.0 * s.vPred[d][b] - sumVW[d] / sumW : s.vPred[d][b];
   }
 }
 

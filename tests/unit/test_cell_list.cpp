@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <map>
 #include <random>
 #include <set>
 #include <utility>
@@ -124,4 +125,68 @@ TEST(CellList, SameOrderForAnyThreadCount) {
   omp_set_num_threads(2);
   two.build(s);
   EXPECT_EQ(one.sorted(), two.sorted());
+}
+
+namespace {
+
+/// Pairs within the cutoff under the minimum-image convention on the periodic axes, and the
+/// shifted separation each pair must be reported with.
+template <int D>
+std::map<std::pair<long, long>, std::array<double, D>> bruteImagePairs(
+    const ParticleStore<D>& s, double cutoff, const std::array<double, D>& period,
+    const std::array<bool, D>& periodic) {
+  std::map<std::pair<long, long>, std::array<double, D>> pairs;
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    for (Eigen::Index j = 0; j < s.size(); ++j) {
+      if (i == j) continue;
+      std::array<double, D> x{};
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        x[d] = s.x[d][i] - s.x[d][j];
+        if (periodic[d]) x[d] -= period[d] * std::round(x[d] / period[d]);
+        r2 += x[d] * x[d];
+      }
+      if (r2 < cutoff * cutoff) pairs[{i, j}] = x;
+    }
+  return pairs;
+}
+
+template <int D>
+void expectPeriodicPairs(std::size_t count, double cutoff, std::array<bool, D> periodic, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, D>> pts(count);
+  for (auto& p : pts)
+    for (int d = 0; d < D; ++d) p[d] = u(rng);
+  // Crowd the periodic faces: that is where the wrap has to find the partners.
+  for (std::size_t k = 0; k < count / 10; ++k)
+    for (int d = 0; d < D; ++d) pts[k][d] = (k % 2 ? 0.999 : 0.0) + 0.001 * u(rng);
+  const ParticleStore<D> s = storeFrom<D>(pts);
+  std::array<double, D> lo{}, hi{}, period{};
+  for (int d = 0; d < D; ++d) hi[d] = period[d] = 1.0;
+  CellList<D> cells(lo, hi, cutoff, periodic);
+  cells.build(s);
+  const auto expected = bruteImagePairs<D>(s, cutoff, period, periodic);
+  std::size_t visited = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double) {
+      ++visited;
+      auto it = expected.find({i, j});
+      ASSERT_NE(it, expected.end()) << "pair " << i << "," << j << " is not within the cutoff";
+      for (int d = 0; d < D; ++d) EXPECT_NEAR(x_ij[d], it->second[d], 1e-14);
+    });
+  EXPECT_EQ(visited, expected.size());  // each pair once: no cell visited twice
+}
+
+}  // namespace
+
+TEST(CellList, PeriodicAxesFindMinimumImagePairs) {
+  expectPeriodicPairs<2>(900, 0.07, {true, false}, 5);
+  expectPeriodicPairs<2>(900, 0.07, {true, true}, 6);
+  expectPeriodicPairs<2>(400, 0.3, {true, true}, 8);  // 3 cells a side: the smallest allowed
+  expectPeriodicPairs<3>(700, 0.15, {true, false, true}, 9);
+}
+
+TEST(CellList, PeriodicAxisShorterThanThreeSupportsIsRefused) {
+  EXPECT_THROW(CellList<2>({0, 0}, {1, 1}, 0.4, {true, false}), std::invalid_argument);
 }
