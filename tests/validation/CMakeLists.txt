@@ -7,3 +7,34 @@ foreach(src IN LISTS SPH_VALIDATION_TESTS)
   target_compile_definitions(${name} PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endforeach()
+
+# Each validation case file at a coarse spacing (seconds), measured by scripts/accuracy/measure.py
+# against its analytic solution or reference data. Tolerances, and why:
+function(sph_accuracy_test case checks)
+  add_test(NAME accuracy_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_case.sh $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR} ${case} "${checks}" ${ARGN})
+  set_tests_properties(accuracy_${case} PROPERTIES LABELS validation TIMEOUT 300
+                       ENVIRONMENT OMP_WAIT_POLICY=passive)
+endfunction()
+
+# L/20 (measured 2.6% and 2.8% worst over the tabulated times; 1.6% and 1.0% at L/40). 4% keeps
+# a margin over round-off and platform differences; without the wall's own stress the wall drags
+# with half the shear and the profile is off by far more.
+sph_accuracy_test(poiseuille "l2_worst<=0.04 series_vs_table<=1e-5"
+  --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
+sph_accuracy_test(couette "l2_worst<=0.04"
+  --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
+# H/10: pressure L2 1.0% below the top two layers, Linf 2.1% (residual sloshing at t = 1 s);
+# 2% and 4% allow for it. No fluid particle may be outside the tank in any frame.
+sph_accuracy_test(hydrostatic "pressure_l2<=0.02 pressure_linf<=0.04 particles_crossing_wall<=0"
+  --set numerics.spacing=0.01 --set fluid.0.min=[0.005,0.005] --set fluid.0.max=[0.195,0.105])
+# a/20 to T = 3: 6.7% RMS against Martin & Moyce (their two column sizes differ by about 5%
+# from each other; SPH without a gate runs a little ahead). 15% catches a front that is wrong.
+sph_accuracy_test(dam_break "front_rms_martin_moyce<=0.15 front_rms_koshizuka_oka<=0.15"
+  --set numerics.spacing=0.005 --set fluid.0.min=[0.0025,0.0025] --set fluid.0.max=[0.0975,0.1975])
+# R/20: the stretched semi-axis b is within 0.33% of the ODE, the liquid area (sum m/rho) within
+# 0.04%. The compressed semi-axis a is 6.1% long at this and at the case's finer spacing (not
+# yet explained; see bench/results/accuracy.md): 8% pins it so that it does not grow unseen.
+sph_accuracy_test(elliptical_drop "b_error<=0.01 a_error<=0.08 area_change<=0.005"
+  --set numerics.spacing=0.05)
