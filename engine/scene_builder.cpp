@@ -287,8 +287,13 @@ ParticleStore<D> buildScene(const Settings& settings) {
   const kernels::Tait eos(rho0, settings.physics.soundSpeed_ms, settings.physics.gamma,
                           settings.physics.backgroundPressure_Pa);
   for (std::size_t k = 0; k < fluid.position.size(); ++k) {
-    if (fluid.pressure_Pa[k] != 0.0)
+    if (fluid.pressure_Pa[k] != 0.0) {
       s.rho[i] = s.rhoPred[i] = eos.density(fluid.pressure_Pa[k] + settings.physics.backgroundPressure_Pa);
+      // Mass = density x the lattice cell, so m/rho is the volume a particle really has: with
+      // m = rho0 dx^D the volumes disagree with the spacing by delta rho / rho, which the
+      // pressure term turns into a spurious force of order (p / rho) grad(delta rho / rho).
+      s.m[i] = s.rho[i] * std::pow(dx, D);
+    }
     place(fluid.position[k], &fluid.velocity[k]);
   }
   for (const auto& w : walls)

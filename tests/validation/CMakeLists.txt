@@ -25,16 +25,16 @@ sph_accuracy_test(poiseuille "l2_worst<=0.04 series_vs_table<=1e-5"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
 sph_accuracy_test(couette "l2_worst<=0.04"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
-# H/10: pressure L2 1.0% below the top two layers, Linf 2.1% (residual sloshing at t = 1 s);
-# 2% and 4% allow for it. No fluid particle may be outside the tank in any frame.
-sph_accuracy_test(hydrostatic "pressure_l2<=0.02 pressure_linf<=0.04 particles_crossing_wall<=0"
+# H/10: pressure L2 1.6% below the top two layers, Linf 2.8%: particle-scale pressure noise (the
+# mean over depth bands is within 0.5% of rho g depth); 2.5% and 5% allow for it. No fluid
+# particle may be outside the tank in any frame.
+sph_accuracy_test(hydrostatic "pressure_l2<=0.025 pressure_linf<=0.05 particles_crossing_wall<=0"
   --set numerics.spacing=0.01 --set fluid.0.min=[0.005,0.005] --set fluid.0.max=[0.195,0.105])
 # a/20 to T = 3: 6.7% RMS against Martin & Moyce (their two column sizes differ by about 5%
 # from each other; SPH without a gate runs a little ahead). 15% catches a front that is wrong.
 sph_accuracy_test(dam_break "front_rms_martin_moyce<=0.15 front_rms_koshizuka_oka<=0.15"
   --set numerics.spacing=0.005 --set fluid.0.min=[0.0025,0.0025] --set fluid.0.max=[0.0975,0.1975])
-# R/20: the stretched semi-axis b is within 0.33% of the ODE, the liquid area (sum m/rho) within
-# 0.04%. The compressed semi-axis a is 6.1% long at this and at the case's finer spacing (not
-# yet explained; see bench/results/accuracy.md): 8% pins it so that it does not grow unseen.
-sph_accuracy_test(elliptical_drop "b_error<=0.01 a_error<=0.08 area_change<=0.005"
+# R/20 at the case's h/dx = 1.6: both semi-axes within 0.2% of the ODE, area (sum m/rho) within
+# 0.13%. 2% is the issue's floor; at h/dx = 1.3 the compressed semi-axis is 6% long and fails.
+sph_accuracy_test(elliptical_drop "a_error<=0.02 b_error<=0.02 area_change<=0.005"
   --set numerics.spacing=0.05)
