@@ -13,13 +13,14 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   const Vec3& g = settings.physics.gravity_ms2;
   s.gravity = g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0;
   s.energy = settings.physics.computeEnergy;
+  s.gradientCorrection = s.stress && settings.numerics.gradientCorrection;
   return s;
 }
 
 std::vector<std::string> Scheme::passes() const {
   std::vector<std::string> p = {"cell_list", "equation_of_state"};
   if (walls) p.push_back("wall_pressure");
-  if (stress) p.push_back("velocity_gradient");
+  if (stress) p.push_back(gradientCorrection ? "velocity_gradient(corrected)" : "velocity_gradient");
   if (stress && walls) p.push_back("wall_stress");
   if (laplacianViscosity) p.push_back("wall_velocity");
   // One sweep computes continuity, momentum and energy; its terms are listed.

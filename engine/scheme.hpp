@@ -17,6 +17,7 @@ struct Scheme {
   bool artificialViscosity = false;  ///< Monaghan Pi_ij term (alpha or beta > 0)
   bool gravity = false;              ///< body force term (g != 0)
   bool energy = false;               ///< energy term of the hydro pass and the e field
+  bool gradientCorrection = false;   ///< renormalised velocity gradient (with stress only)
 
   /// Pass names in the order they run each step.
   std::vector<std::string> passes() const;

@@ -41,6 +41,7 @@ struct NumericsSettings {
   double spacing_m = 0.0;                     ///< dx, initial particle spacing
   KernelType kernel = KernelType::CubicSpline;
   double smoothingRatio = 1.3;                ///< h / dx
+  bool gradientCorrection = false;  ///< renormalised velocity gradient (Bonet & Lok), off = the paper's
 };
 
 struct TimeSettings {

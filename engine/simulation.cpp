@@ -122,7 +122,10 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   }
   if constexpr (kStress) {
     ScopedTimer t(times_.velocityGradient);
-    velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+    if (scheme_.gradientCorrection)  // once a step, outside the loops
+      velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas, std::true_type{});
+    else
+      velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
   }
   if constexpr (kStress) {
     if (scheme_.walls) {

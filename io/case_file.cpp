@@ -503,6 +503,7 @@ class CaseValidator {
                    .value_or(KernelType::CubicSpline);
     n.smoothingRatio =
         r.number("smoothing_ratio", "", Need::Optional, inClosedRange(1.0, 2.5)).value_or(1.3);
+    n.gradientCorrection = r.boolean("gradient_correction").value_or(false);
     r.reportUnknown();
   }
 

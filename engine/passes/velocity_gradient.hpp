@@ -5,26 +5,52 @@
 ///   k_i^ab = sum_j (m_j / rho_j) (v_j^a - v_i^a) dW_ij/dx_i^b,   tau_i = eta (k_i + k_i^T)
 /// Wall and dummy particles take part with zero velocity (no-slip). Their own tau comes from
 /// wallStressPass (wall_stress.hpp).
+/// With Correct = std::true_type (numerics.gradient_correction) k_i is renormalised (Bonet & Lok
+/// 1999): k_i L_i^-1, L_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, exact for a linear field. Why:
+/// on a lattice L is not I (cubic spline, h = 1.3 dx: 1.0105 I), so the plain gradient, and with
+/// the momentum divergence the viscous force, comes out about 1% (2%) too strong. Where L is
+/// nearly singular (a free-surface particle with few neighbours) the plain gradient is kept.
 /// Reads x, vPred, m, rhoPred; writes tau (fluid range).
+#include <Eigen/Dense>
+
+#include <type_traits>
+
 #include "engine/cell_list.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
 
-template <int D, class Kernel>
+template <int D, class Kernel, class Correct = std::false_type>
 void velocityGradientPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                          double viscosity_Pas) {
+                          double viscosity_Pas, Correct = {}) {
+  using Mat = Eigen::Matrix<double, D, D>;
   const Eigen::Index n = s.nFluid;
+  // A full neighbourhood has L = I (det 1); below a tenth of a half-space's det the fluid is too sparse.
+  const double minDet = 0.1 / (1 << D);
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
     double k[D][D] = {};
+    [[maybe_unused]] Mat L = Mat::Zero();
     cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       const double f = kernel.gradFactor(r) * s.m[j] / s.rhoPred[j];
       for (int a = 0; a < D; ++a) {
         const double dv = s.vPred[a][j] - s.vPred[a][i];
         for (int b = 0; b < D; ++b) k[a][b] += dv * x_ij[b] * f;
       }
+      if constexpr (Correct::value)
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) L(a, b) -= x_ij[a] * x_ij[b] * f;  // x_j - x_i = -x_ij
     });
+    if constexpr (Correct::value) {
+      if (L.determinant() > minDet) {
+        Mat raw;
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) raw(a, b) = k[a][b];
+        const Mat corrected = raw * L.inverse();
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) k[a][b] = corrected(a, b);
+      }
+    }
     // Stress components in store order: diagonal first, then xy (2D) or xy, xz, yz (3D).
     for (int a = 0; a < D; ++a) s.tau[a][i] = 2.0 * viscosity_Pas * k[a][a];
     s.tau[D][i] = viscosity_Pas * (k[0][1] + k[1][0]);
