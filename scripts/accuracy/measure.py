@@ -162,12 +162,10 @@ def dam_break(run_dir):
 
 
 def drop_impact(run_dir):
-    case = run_case(run_dir)
     ts = timeseries(run_dir)
+    # width_over_length is already the liquid's extent (particle-centre span plus one spacing),
+    # the quantity the reference gives.
     T, W = ts["T"], ts["width_over_length"]
-    dx_over_d = case["numerics"]["spacing"] / case["case"]["reference_length"]
-    # The reference is the liquid's extent: particle-centre span plus one spacing.
-    W = W + dx_over_d
     Tr, Wr = analytic.drop_width()
     sel = (Tr >= 1.0) & (Tr <= min(6.0, T[-1]) + 1e-9)
     rel = (np.interp(Tr[sel], T, W) - Wr[sel]) / Wr[sel]
