@@ -1,6 +1,7 @@
 // BM_Step: one whole time step, on the drop-impact scene with each term switched off in turn
-// (issue: skip what a scene doesn't need), and on the elliptical drop (no walls, no gravity, no
-// viscosity) at the same particle count. Items = particles advanced; per-pass seconds per step
+// (issue: skip what a scene doesn't need), on the elliptical drop (no walls, no gravity, no
+// viscosity) at the same particle count, and on a 2D dam break of 1e4, 1e5 and 1e6 fluid
+// particles (the same scheme as the drop; bench_scenes.hpp) for the scaling with N. Items = particles advanced; per-pass seconds per step
 // are reported as counters so the table can set "term off" savings against the term's own cost.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -10,6 +11,8 @@
 #include <string>
 
 #include "engine/scene_builder.hpp"
+#include "bench/bench_args.hpp"
+#include "bench/bench_scenes.hpp"
 #include "engine/simulation.hpp"
 #include "tests/support/scenes.hpp"
 
@@ -25,11 +28,9 @@ Settings dropScene() {
   return st;
 }
 
-/// Run steps of a scene; `edit` switches terms off in the settings before the scheme is chosen.
-void runSteps(benchmark::State& state, const std::function<void(Settings&)>& edit) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-  Settings st = dropScene();
-  edit(st);
+/// Run steps of the scene `st` on `threads` threads.
+void runSteps(benchmark::State& state, const Settings& st, int threads) {
+  omp_set_num_threads(threads);
   Simulation<2> sim(st, buildScene<2>(st));
   const double dt = sim.nextStep();
   const PassTimes before = sim.passTimes();
@@ -49,6 +50,20 @@ void runSteps(benchmark::State& state, const std::function<void(Settings&)>& edi
   state.counters["s_wall_stress"] = perStep(&PassTimes::wallStress);
   state.counters["s_hydro"] = perStep(&PassTimes::hydro);
   state.counters["s_integrate"] = perStep(&PassTimes::integrate);
+  state.counters["bytes_per_particle"] =
+      static_cast<double>(sim.store().bytesAllocated()) / static_cast<double>(sim.store().size());
+}
+
+/// The drop; `edit` switches terms off in the settings before the scheme is chosen.
+void runSteps(benchmark::State& state, const std::function<void(Settings&)>& edit) {
+  Settings st = dropScene();
+  edit(st);
+  runSteps(state, st, static_cast<int>(state.range(0)));
+}
+
+/// The 2D dam break of N = range(0) fluid particles, threads = range(1).
+void BM_Step_DamBreak2D(benchmark::State& state) {
+  runSteps(state, bench::scalingScene(2, state.range(0)), static_cast<int>(state.range(1)));
 }
 
 void BM_Step_Drop(benchmark::State& s) { runSteps(s, [](Settings&) {}); }
@@ -99,5 +114,4 @@ BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoGravity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoWalls)->Apply(threads);
 BENCHMARK(BM_Step_EllipticalDrop)->Apply(threads);
-
-BENCHMARK_MAIN();
+BENCHMARK(BM_Step_DamBreak2D)->Apply([](auto* b) { bench::sizesAndThreads(b); });

@@ -16,43 +16,65 @@
 
 namespace sph {
 
-/// The compile-time terms of hydroPass.
-template <bool kStressTerm, bool kGravityTerm, bool kEnergyTerm>
+/// The compile-time terms of hydroPass. Continuity and momentum are always on in a simulation;
+/// switching them off exists so that a benchmark can time the sweep with one term alone.
+template <bool kStressTerm, bool kGravityTerm, bool kEnergyTerm, bool kContinuityTerm = true,
+          bool kMomentumTerm = true>
 struct HydroTerms {
   static constexpr bool stress = kStressTerm;    ///< tau in the pair term
   static constexpr bool gravity = kGravityTerm;  ///< + g
   static constexpr bool energy = kEnergyTerm;    ///< de/dt
+  static constexpr bool continuity = kContinuityTerm;  ///< drho/dt
+  static constexpr bool momentum = kMomentumTerm;      ///< dv/dt
 };
+
+/// The sweep's work for one fluid particle i (its neighbours' sums; writes row i only, so the
+/// particles can be shared among threads in any way without atomics).
+template <int D, class Terms, class Kernel, class Viscosity, class Laplacian>
+inline void hydroParticle(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+                          const Viscosity& visc, const Laplacian& laplacian,
+                          const Vec3& gravity_ms2, Eigen::Index i) {
+  const PairSide<D> si = loadSide(s, i);
+  std::array<double, D> acc{};
+  double drho = 0.0, work = 0.0;
+  cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+    const double gf = kernel.gradFactor(r);
+    if constexpr (Terms::momentum || Terms::energy) {
+      std::array<double, D> v_ij;
+      const auto F = pairForce<D, Terms::stress>(s, si, i, j, x_ij, gf, visc, v_ij, laplacian);
+      for (int d = 0; d < D; ++d) acc[d] += F[d];
+      if constexpr (Terms::continuity) {
+        double vx = 0.0;
+        for (int d = 0; d < D; ++d) vx += v_ij[d] * x_ij[d];
+        drho += s.m[j] * vx * gf;
+      }
+      if constexpr (Terms::energy)
+        for (int d = 0; d < D; ++d) work += v_ij[d] * F[d];
+    } else {
+      double vx = 0.0;
+      for (int d = 0; d < D; ++d) vx += (si.v[d] - s.vPred[d][j]) * x_ij[d];
+      drho += s.m[j] * vx * gf;
+    }
+  });
+  if constexpr (Terms::momentum) {
+    for (int d = 0; d < D; ++d) {
+      if constexpr (Terms::gravity) acc[d] += gravity_ms2[d];
+      s.dvdt[d][i] = acc[d];
+    }
+  }
+  if constexpr (Terms::continuity) s.drhodt[i] = drho;
+  if constexpr (Terms::energy) s.dedt[i] = -0.5 * work;
+}
 
 template <int D, class Terms, class Kernel, class Viscosity, class Laplacian>
 void hydroPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
                const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2) {
   const Eigen::Index n = s.nFluid;
+  // Static: neighbour counts are nearly uniform, and contiguous chunks keep each thread's
+  // writes in its own cache lines (measured against dynamic: bench/results/performance.md).
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const PairSide<D> si = loadSide(s, i);
-    std::array<double, D> acc{};
-    double drho = 0.0, work = 0.0;
-    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-      const double gf = kernel.gradFactor(r);
-      std::array<double, D> v_ij;
-      const auto F = pairForce<D, Terms::stress>(s, si, i, j, x_ij, gf, visc, v_ij, laplacian);
-      double vx = 0.0;
-      for (int d = 0; d < D; ++d) {
-        acc[d] += F[d];
-        vx += v_ij[d] * x_ij[d];
-      }
-      drho += s.m[j] * vx * gf;
-      if constexpr (Terms::energy)
-        for (int d = 0; d < D; ++d) work += v_ij[d] * F[d];
-    });
-    for (int d = 0; d < D; ++d) {
-      if constexpr (Terms::gravity) acc[d] += gravity_ms2[d];
-      s.dvdt[d][i] = acc[d];
-    }
-    s.drhodt[i] = drho;
-    if constexpr (Terms::energy) s.dedt[i] = -0.5 * work;
-  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    hydroParticle<D, Terms>(s, cells, kernel, visc, laplacian, gravity_ms2, i);
 }
 
 }  // namespace sph
