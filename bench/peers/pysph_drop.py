@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""The drop-impact case in PySPH (Debian's python3-pysph), for bench/peers/compare.sh.
+
+Takes its particles from the first frame our engine wrote for the same case (a .vtu: position,
+velocity, mass, density, kind), so both engines start from the very same particles: fluid
+(kind 0) becomes PySPH's 'fluid' array, wall and dummy (kinds 1, 2) its 'solid' array.
+Scheme: AdamiHuAdamsScheme (Tait EOS, continuity, Adami wall pressure with gravity, Monaghan
+artificial viscosity, laminar viscosity nu = eta / rho0), cubic spline kernel, h = ratio x dx,
+c0, fixed dt, PECIntegrator (one force evaluation per step, like our kick-drift-kick).
+Differences that remain (not matched): PySPH's viscosity is the Morris-type laminar term, not our
+stress tensor; its wall no-slip term is not in this scheme's equations for fluid-solid viscosity.
+Times the solve loop only (solver.solve(); setup and the Cython compilation are outside it) and
+prints one line: "pysph: P particles, S steps, W s, R particle-steps/s, T threads".
+usage: OMP_NUM_THREADS=2 /usr/bin/python3 pysph_drop.py FRAME.vtu --dx 2e-4 --hdx 1.3 --c0 20 \
+         --dt 2e-6 --steps 200 --eta 4 --alpha 0.05
+"""
+import argparse
+import os
+import sys
+import tempfile
+import time
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+
+def read_frame(path):
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    pd = grid.GetPointData()
+    arr = lambda name: vtk_to_numpy(pd.GetArray(name))
+    return dict(x=vtk_to_numpy(grid.GetPoints().GetData()), v=arr("velocity"), m=arr("mass"),
+                rho=arr("density"), kind=arr("kind"))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("frame")
+    ap.add_argument("--dx", type=float, required=True)
+    ap.add_argument("--hdx", type=float, required=True)
+    ap.add_argument("--c0", type=float, required=True)
+    ap.add_argument("--dt", type=float, required=True)
+    ap.add_argument("--steps", type=int, required=True)
+    ap.add_argument("--eta", type=float, default=4.0)
+    ap.add_argument("--rho0", type=float, default=1000.0)
+    ap.add_argument("--alpha", type=float, default=0.05)
+    ap.add_argument("--gy", type=float, default=-9.81)
+    args = ap.parse_args()
+
+    from pysph.base.kernels import CubicSpline
+    from pysph.base.utils import get_particle_array
+    from pysph.solver.application import Application
+    from pysph.sph.scheme import AdamiHuAdamsScheme
+
+    frame = read_frame(args.frame)
+    h = args.hdx * args.dx
+
+    class Drop(Application):
+        def create_particles(self):
+            arrays = []
+            for name, sel in (("fluid", frame["kind"] == 0), ("solid", frame["kind"] != 0)):
+                x = frame["x"][sel]
+                v = frame["v"][sel]
+                pa = get_particle_array(name=name, x=x[:, 0].copy(), y=x[:, 1].copy(),
+                                        u=v[:, 0].copy(), v=v[:, 1].copy(), m=frame["m"][sel].copy(),
+                                        rho=frame["rho"][sel].copy(), h=np.full(sel.sum(), h))
+                arrays.append(pa)
+            self.scheme.setup_properties(arrays)
+            return arrays
+
+        def create_scheme(self):
+            return AdamiHuAdamsScheme(["fluid"], ["solid"], dim=2, rho0=args.rho0, c0=args.c0,
+                                      nu=args.eta / args.rho0, h0=h, gy=args.gy, alpha=args.alpha)
+
+        def configure_scheme(self):
+            self.scheme.configure_solver(kernel=CubicSpline(dim=2), dt=args.dt,
+                                         tf=args.steps * args.dt * (1 + 1e-9), pfreq=10**9)
+
+    out = tempfile.mkdtemp(prefix="pysph_drop_")
+    app = Drop(fname="drop", output_dir=out)
+    app.setup(["--openmp", "--disable-output", "-q", "--max-steps", str(args.steps), "-d", out])
+    n = sum(pa.get_number_of_particles() for pa in app.particles)
+    start = time.perf_counter()
+    app.solver.solve(False)
+    wall = time.perf_counter() - start
+    steps = app.solver.count
+    threads = os.environ.get("OMP_NUM_THREADS", "?")
+    print(f"pysph: {n} particles, {steps} steps, {wall:.3f} s, {n * steps / wall:.4g} particle-steps/s, {threads} threads")
+    fl = app.particles[0]
+    if not np.all(np.isfinite(fl.x)) or not np.all(np.isfinite(fl.y)):
+        print("pysph: the run blew up (non-finite positions)", file=sys.stderr)
+        sys.exit(3)
+
+
+if __name__ == "__main__":
+    main()
