@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/neighbour_list.hpp"
 #include "engine/passes/equation_of_state.hpp"
 #include "engine/passes/velocity_gradient.hpp"
 #include "engine/passes/wall_pressure.hpp"
@@ -81,12 +82,13 @@ inline Settings scalingScene(int dimension, long fluidParticles) {
 }
 
 /// A scene with every field a force pass reads already computed (EOS, wall pressure, stress),
-/// its fluid in cell order (as the engine keeps it), the cell list built.
+/// its fluid in cell order (as the engine keeps it), the cell list and neighbour list built.
 template <int D>
 struct PassScene {
   Settings settings;
   ParticleStore<D> store;
   std::unique_ptr<CellList<D>> cells;
+  NeighbourList<D> neighbours;
   kernels::CubicSpline<D> kernel;
   kernels::Tait eos;
   kernels::MonaghanViscosity av;
@@ -124,6 +126,7 @@ struct PassScene {
       if (j < store.nFluid) order.push_back(j);
     store.permuteFluid(order);
     cells->build(store);
+    neighbours.build(store, *cells);
   }
   /// Fluid particles in a random order: neighbours far apart in memory.
   void shuffle(unsigned seed) {
@@ -132,6 +135,7 @@ struct PassScene {
     std::shuffle(order.begin(), order.end(), std::mt19937(seed));
     store.permuteFluid(order);
     cells->build(store);
+    neighbours.build(store, *cells);
   }
   /// The fields the hydro sweep reads: p (fluid and walls), wall density, tau.
   void refresh() {

@@ -25,6 +25,21 @@ void BM_CellListBuild(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(sc.store.size());
 }
 
+/// The per-step neighbour list (neighbour_list.hpp) collected from the cell list.
+template <int D>
+void BM_NeighbourListBuild(benchmark::State& state) {
+  useThreads(state);
+  PassScene<D>& sc = passScene<D>(state.range(0));
+  for (auto _ : state) {
+    sc.neighbours.build(sc.store, *sc.cells);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * sc.store.nFluid);
+  state.counters["pairs_per_second"] = perSecond(static_cast<double>(sc.fluidPairs), state);
+  state.counters["bytes_per_fluid_particle"] =
+      static_cast<double>(sc.neighbours.bytesAllocated()) / static_cast<double>(sc.store.nFluid);
+}
+
 template <int D>
 double neighbourSum(const PassScene<D>& sc) {
   const Eigen::Index n = sc.store.nFluid;
@@ -88,6 +103,8 @@ void BM_NeighbourSum_BruteForce(benchmark::State& state) {
 
 BENCHMARK(BM_CellListBuild<2>)->Name("BM_CellListBuild/2d")->Apply([](auto* b) { sizesAndThreads(b); });
 BENCHMARK(BM_CellListBuild<3>)->Name("BM_CellListBuild/3d")->Apply([](auto* b) { sizesAndThreads(b); });
+BENCHMARK(BM_NeighbourListBuild<2>)->Name("BM_NeighbourListBuild/2d")->Apply([](auto* b) { sizesAndThreads(b); });
+BENCHMARK(BM_NeighbourListBuild<3>)->Name("BM_NeighbourListBuild/3d")->Apply([](auto* b) { sizesAndThreads(b); });
 BENCHMARK(BM_NeighbourSum<2>)->Name("BM_NeighbourSum/2d")->Apply([](auto* b) { sizesAndThreads(b); });
 BENCHMARK(BM_NeighbourSum<3>)->Name("BM_NeighbourSum/3d")->Apply([](auto* b) { sizesAndThreads(b); });
 BENCHMARK(BM_NeighbourSum_Shuffled<2>)->Name("BM_NeighbourSum_Shuffled/2d")->Apply([](auto* b) { sizesAndThreads(b); });

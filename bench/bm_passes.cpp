@@ -6,7 +6,10 @@
 // sweep compiled with only that term (HydroTerms' compile-time flags); energy needs the full pair
 // force, so BM_Energy includes its cost. BM_Hydro against their sum is what the fusion saves.
 // Baselines and variants side by side: the naive array-of-structs momentum loop, the engine's
-// momentum on shuffled (not cell-sorted) particles, and the fused sweep with dynamic scheduling.
+// momentum on shuffled (not cell-sorted) particles, the fused sweep with dynamic scheduling, and
+// the two fluid sweeps scanning the cell list instead of the step's neighbour list (_CellScan).
+// The fluid sweeps otherwise run over the neighbour list, as in the engine (whose cost per step,
+// BM_NeighbourListBuild, is shared by the velocity-gradient and hydro sweeps).
 #include <benchmark/benchmark.h>
 
 #include <numeric>
@@ -54,28 +57,37 @@ void BM_WallPressure(benchmark::State& state) {
   state.counters["wall_particles"] = static_cast<double>(sc.store.nWall);
 }
 
-template <int D>
-void BM_VelocityGradient(benchmark::State& state) {
+template <int D, bool kCellScan>
+void velocityGradientBench(benchmark::State& state) {
   useThreads(state);
   PassScene<D>& sc = passScene<D>(state.range(0));
   for (auto _ : state) {
-    velocityGradientPass(sc.store, *sc.cells, sc.kernel, sc.settings.physics.viscosity_Pas);
+    if constexpr (kCellScan)
+      velocityGradientPass(sc.store, *sc.cells, sc.kernel, sc.settings.physics.viscosity_Pas);
+    else
+      velocityGradientPass(sc.store, sc.neighbours, sc.kernel, sc.settings.physics.viscosity_Pas);
     benchmark::ClobberMemory();
   }
   pairCounters(state, sc);
 }
+template <int D> void BM_VelocityGradient(benchmark::State& s) { velocityGradientBench<D, false>(s); }
+template <int D> void BM_VelocityGradient_CellScan(benchmark::State& s) { velocityGradientBench<D, true>(s); }
 
 /// The hydro sweep with the given compile-time terms, on the cell-sorted or shuffled scene.
-template <int D, class Terms, bool kArtificialViscosity>
+template <int D, class Terms, bool kArtificialViscosity, bool kCellScan = false>
 void hydroBench(benchmark::State& state, bool shuffled) {
   useThreads(state);
   PassScene<D>& sc = passScene<D>(state.range(0), shuffled);
   const kernels::NoLaplacianViscosity lap;
-  for (auto _ : state) {
+  auto run = [&](const auto& neighbours) {
     if constexpr (kArtificialViscosity)
-      hydroPass<D, Terms>(sc.store, *sc.cells, sc.kernel, sc.av, lap, gravity(sc));
+      hydroPass<D, Terms>(sc.store, neighbours, sc.kernel, sc.av, lap, gravity(sc));
     else
-      hydroPass<D, Terms>(sc.store, *sc.cells, sc.kernel, kernels::NoArtificialViscosity{}, lap, gravity(sc));
+      hydroPass<D, Terms>(sc.store, neighbours, sc.kernel, kernels::NoArtificialViscosity{}, lap, gravity(sc));
+  };
+  for (auto _ : state) {
+    if constexpr (kCellScan) run(*sc.cells);
+    else run(sc.neighbours);
     benchmark::ClobberMemory();
   }
   pairCounters(state, sc);
@@ -91,6 +103,7 @@ template <int D> void BM_Continuity(benchmark::State& s) { hydroBench<D, Continu
 template <int D> void BM_Momentum(benchmark::State& s) { hydroBench<D, MomentumOnly, true>(s, false); }
 template <int D> void BM_Energy(benchmark::State& s) { hydroBench<D, EnergyOnly, true>(s, false); }
 template <int D> void BM_Hydro(benchmark::State& s) { hydroBench<D, Fused, true>(s, false); }
+template <int D> void BM_Hydro_CellScan(benchmark::State& s) { hydroBench<D, Fused, true, true>(s, false); }
 /// Momentum with the fluid in random order: what keeping particles in cell order buys.
 template <int D> void BM_Momentum_Shuffled(benchmark::State& s) { hydroBench<D, MomentumOnly, true>(s, true); }
 
@@ -105,7 +118,7 @@ void BM_Hydro_Dynamic(benchmark::State& state) {
   for (auto _ : state) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (Eigen::Index i = 0; i < n; ++i)
-      hydroParticle<D, Fused>(sc.store, *sc.cells, sc.kernel, sc.av, lap, g, i);
+      hydroParticle<D, Fused>(sc.store, sc.neighbours, sc.kernel, sc.av, lap, g, i);
     benchmark::ClobberMemory();
   }
   pairCounters(state, sc);
@@ -141,6 +154,8 @@ BENCHMARK(BM_WallPressure<2>)->Name("BM_WallPressure/2d")->Apply(all);
 BENCHMARK(BM_WallPressure<3>)->Name("BM_WallPressure/3d")->Apply(all);
 BENCHMARK(BM_VelocityGradient<2>)->Name("BM_VelocityGradient/2d")->Apply(all);
 BENCHMARK(BM_VelocityGradient<3>)->Name("BM_VelocityGradient/3d")->Apply(all);
+BENCHMARK(BM_VelocityGradient_CellScan<2>)->Name("BM_VelocityGradient_CellScan/2d")->Apply(all);
+BENCHMARK(BM_VelocityGradient_CellScan<3>)->Name("BM_VelocityGradient_CellScan/3d")->Apply(all);
 BENCHMARK(BM_Continuity<2>)->Name("BM_Continuity/2d")->Apply(all);
 BENCHMARK(BM_Continuity<3>)->Name("BM_Continuity/3d")->Apply(all);
 BENCHMARK(BM_Momentum<2>)->Name("BM_Momentum/2d")->Apply(all);
@@ -149,6 +164,8 @@ BENCHMARK(BM_Energy<2>)->Name("BM_Energy/2d")->Apply(all);
 BENCHMARK(BM_Energy<3>)->Name("BM_Energy/3d")->Apply(all);
 BENCHMARK(BM_Hydro<2>)->Name("BM_Hydro/2d")->Apply(all);
 BENCHMARK(BM_Hydro<3>)->Name("BM_Hydro/3d")->Apply(all);
+BENCHMARK(BM_Hydro_CellScan<2>)->Name("BM_Hydro_CellScan/2d")->Apply(all);
+BENCHMARK(BM_Hydro_CellScan<3>)->Name("BM_Hydro_CellScan/3d")->Apply(all);
 BENCHMARK(BM_Hydro_Dynamic<2>)->Name("BM_Hydro_Dynamic/2d")->Apply(all);
 BENCHMARK(BM_Hydro_Dynamic<3>)->Name("BM_Hydro_Dynamic/3d")->Apply(all);
 BENCHMARK(BM_Momentum_Shuffled<2>)->Name("BM_Momentum_Shuffled/2d")->Apply(all);

@@ -44,6 +44,7 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   state.counters["particles"] = static_cast<double>(sim.store().size());
   state.counters["fluid"] = static_cast<double>(sim.store().nFluid);
   state.counters["s_cell_list"] = perStep(&PassTimes::cellList);
+  state.counters["s_neighbour_list"] = perStep(&PassTimes::neighbourList);
   state.counters["s_eos"] = perStep(&PassTimes::equationOfState);
   state.counters["s_wall_pressure"] = perStep(&PassTimes::wallPressure);
   state.counters["s_velocity_gradient"] = perStep(&PassTimes::velocityGradient);
@@ -51,7 +52,8 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   state.counters["s_hydro"] = perStep(&PassTimes::hydro);
   state.counters["s_integrate"] = perStep(&PassTimes::integrate);
   state.counters["bytes_per_particle"] =
-      static_cast<double>(sim.store().bytesAllocated()) / static_cast<double>(sim.store().size());
+      static_cast<double>(sim.store().bytesAllocated() + sim.neighbours().bytesAllocated()) /
+      static_cast<double>(sim.store().size());
 }
 
 /// The drop; `edit` switches terms off in the settings before the scheme is chosen.

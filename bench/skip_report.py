@@ -10,7 +10,7 @@ usage: /usr/bin/python3 bench/skip_report.py RESULTS.json > bench/results/skip.m
 import json
 import sys
 
-PASSES = ["s_cell_list", "s_eos", "s_wall_pressure", "s_velocity_gradient", "s_wall_stress",
+PASSES = ["s_cell_list", "s_neighbour_list", "s_eos", "s_wall_pressure", "s_velocity_gradient", "s_wall_stress",
           "s_hydro", "s_integrate"]
 # variant -> (what is off, the passes that disappear with it; None = a term inside a pass)
 VARIANTS = {

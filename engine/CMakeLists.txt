@@ -2,6 +2,7 @@
 add_library(sph_engine STATIC
   particle_store.cpp
   cell_list.cpp
+  neighbour_list.cpp
   scene_builder.cpp
   scheme.cpp
   time_step.cpp

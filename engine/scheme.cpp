@@ -20,6 +20,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
 std::vector<std::string> Scheme::passes() const {
   std::vector<std::string> p = {"cell_list", "equation_of_state"};
   if (walls) p.push_back("wall_pressure");
+  if (stress) p.push_back("neighbour_list");  // the two fluid sweeps share it
   if (stress) p.push_back(gradientCorrection ? "velocity_gradient(corrected)" : "velocity_gradient");
   if (stress && walls) p.push_back("wall_stress");
   if (laplacianViscosity) p.push_back("wall_velocity");

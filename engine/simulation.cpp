@@ -121,11 +121,15 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
     wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure);
   }
   if constexpr (kStress) {
+    {
+      ScopedTimer t(times_.neighbourList);
+      neighbours_.build(store_, *cells_);
+    }
     ScopedTimer t(times_.velocityGradient);
     if (scheme_.gradientCorrection)  // once a step, outside the loops
-      velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas, std::true_type{});
+      velocityGradientPass(store_, neighbours_, kernel, settings_.physics.viscosity_Pas, std::true_type{});
     else
-      velocityGradientPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+      velocityGradientPass(store_, neighbours_, kernel, settings_.physics.viscosity_Pas);
   }
   if constexpr (kStress) {
     if (scheme_.walls) {
@@ -139,7 +143,10 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   }
   {
     ScopedTimer t(times_.hydro);
-    hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g);
+    if constexpr (kStress)
+      hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g);
+    else
+      hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g);
   }
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/neighbour_list.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/scheme.hpp"
 #include "engine/settings.hpp"
@@ -39,7 +40,7 @@ class DomainExitError : public std::runtime_error {
 
 /// Seconds spent in each pass so far (wall clock).
 struct PassTimes {
-  double cellList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
+  double cellList = 0, neighbourList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
          wallVelocity = 0, hydro = 0, integrate = 0;  ///< hydro: continuity + momentum + energy
 };
 
@@ -59,6 +60,8 @@ class Simulation {
   long steps() const { return steps_; }
   double smoothingLength() const { return h_; }
   const PassTimes& passTimes() const { return times_; }
+  /// The neighbour list (empty unless the scheme has two fluid sweeps, see neighbours_).
+  const NeighbourList<D>& neighbours() const { return neighbours_; }
 
   /// Stability limits of the current state.
   StepLimits limits() const { return stepLimits(store_, settings_); }
@@ -80,6 +83,9 @@ class Simulation {
   double h_;
   kernels::Tait eos_;
   std::unique_ptr<CellList<D>> cells_;
+  /// The fluid particles' neighbours, rebuilt each step when two sweeps use them (stress on:
+  /// velocity gradient and hydro); with one sweep, it scans the cell list directly.
+  NeighbourList<D> neighbours_;
   /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
   std::function<void(Simulation&)> forces_;
   template <class Terms, class Kernel, class Visc, class Laplacian>

@@ -30,14 +30,14 @@ struct HydroTerms {
 
 /// The sweep's work for one fluid particle i (its neighbours' sums; writes row i only, so the
 /// particles can be shared among threads in any way without atomics).
-template <int D, class Terms, class Kernel, class Viscosity, class Laplacian>
-inline void hydroParticle(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian>
+inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const Viscosity& visc, const Laplacian& laplacian,
                           const Vec3& gravity_ms2, Eigen::Index i) {
   const PairSide<D> si = loadSide(s, i);
   std::array<double, D> acc{};
   double drho = 0.0, work = 0.0;
-  cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+  neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
     const double gf = kernel.gradFactor(r);
     if constexpr (Terms::momentum || Terms::energy) {
       std::array<double, D> v_ij;
@@ -66,15 +66,16 @@ inline void hydroParticle(ParticleStore<D>& s, const CellList<D>& cells, const K
   if constexpr (Terms::energy) s.dedt[i] = -0.5 * work;
 }
 
-template <int D, class Terms, class Kernel, class Viscosity, class Laplacian>
-void hydroPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+/// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself.
+template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian>
+void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2) {
   const Eigen::Index n = s.nFluid;
   // Static: neighbour counts are nearly uniform, and contiguous chunks keep each thread's
   // writes in its own cache lines (measured against dynamic: bench/results/performance.md).
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i)
-    hydroParticle<D, Terms>(s, cells, kernel, visc, laplacian, gravity_ms2, i);
+    hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i);
 }
 
 }  // namespace sph

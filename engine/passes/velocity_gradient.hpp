@@ -20,8 +20,10 @@
 
 namespace sph {
 
-template <int D, class Kernel, class Correct = std::false_type>
-void velocityGradientPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+/// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself; both visit
+/// the same pairs in the same order.
+template <int D, class Neighbours, class Kernel, class Correct = std::false_type>
+void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           double viscosity_Pas, Correct = {}) {
   using Mat = Eigen::Matrix<double, D, D>;
   const Eigen::Index n = s.nFluid;
@@ -31,7 +33,7 @@ void velocityGradientPass(ParticleStore<D>& s, const CellList<D>& cells, const K
   for (Eigen::Index i = 0; i < n; ++i) {
     double k[D][D] = {};
     [[maybe_unused]] Mat L = Mat::Zero();
-    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+    neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       const double f = kernel.gradFactor(r) * s.m[j] / s.rhoPred[j];
       for (int a = 0; a < D; ++a) {
         const double dv = s.vPred[a][j] - s.vPred[a][i];

@@ -32,7 +32,7 @@ std::size_t bytesPerParticle(const Simulation<D>& sim) {
   const auto& s = sim.store();
   // Cell list: cell index + sorted index per particle (the cell starts are per cell, not counted).
   const std::size_t cellList = 2 * sizeof(std::int32_t) * static_cast<std::size_t>(s.size());
-  return (s.bytesAllocated() + cellList) / static_cast<std::size_t>(std::max<Eigen::Index>(s.size(), 1));
+  return (s.bytesAllocated() + cellList + sim.neighbours().bytesAllocated()) / static_cast<std::size_t>(std::max<Eigen::Index>(s.size(), 1));
 }
 
 template <int D>
@@ -216,9 +216,9 @@ int runTyped(const CaseFile& c, const RunOptions& opt) {
               sim.time(), sim.time() / c.referenceTime_s, sim.steps());
   std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
               particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), frame, opt.outDir.c_str());
-  std::printf("pass times (s): cell_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
+  std::printf("pass times (s): cell_list %.2f, neighbour_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
               "wall_stress %.2f, wall_velocity %.2f, hydro %.2f, integrate %.2f\n",
-              pt.cellList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
+              pt.cellList, pt.neighbourList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
               pt.wallVelocity, pt.hydro, pt.integrate);
   if (dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", dropped);
   return exitCode;

@@ -43,6 +43,9 @@ TEST(Scheme, ResolvedFromTheCase) {
   Scheme full = resolveScheme(st, true);
   EXPECT_TRUE(full.walls && full.stress && full.artificialViscosity && full.gravity && full.energy);
   EXPECT_FALSE(full.laplacianViscosity);
+  EXPECT_EQ(full.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "wall_pressure", "neighbour_list",
+                                                     "velocity_gradient", "wall_stress",
+                                                     "hydro(continuity+pressure+stress+artificial_viscosity+gravity+energy)"}));
   st.physics.viscosity_Pas = 0.0;
   st.physics.avAlpha = 0.0;
   st.physics.gravity_ms2 = {0, 0, 0};

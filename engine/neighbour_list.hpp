@@ -1,0 +1,70 @@
+#pragma once
+/// @file neighbour_list.hpp
+/// @brief The neighbours of every fluid particle, collected once a step from the cell list and
+/// shared by the step's fluid sweeps (velocity gradient, hydro).
+///
+/// Why: the cell scan looks at ~3x (2D) to ~5x (3D) more candidates than it finds neighbours, and
+/// the accept/reject branch is unpredictable; with a list, that scan is done once per step instead
+/// of once per sweep, and the sweeps run over exactly the neighbours without a branch.
+/// Only the indices j are kept (4 bytes a pair): x_ij and r are recomputed by the same arithmetic
+/// as the cell list's visitor, so a sweep over the list gives bit for bit the cell scan's result
+/// (same pairs, same order, same x_ij and r).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+template <int D>
+class NeighbourList {
+ public:
+  using Index = Eigen::Index;
+
+  /// Collect the neighbours of fluid particles [0, store.nFluid) from `cells` (built for `store`),
+  /// in the visitor's order. OpenMP: each thread fills its own buffer for a block of particles.
+  void build(const ParticleStore<D>& store, const CellList<D>& cells);
+
+  /// Call f(j, x_ij, r_ij) for every neighbour j of fluid particle i, as CellList::forEachNeighbor.
+  template <class F>
+  void forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const;
+
+  Index particles() const { return static_cast<Index>(count_.size()); }
+  /// Pairs held (i fluid, any j).
+  Index pairs() const;
+  /// Bytes of the index buffers, per-particle pointers and counts (capacity counted: it is kept).
+  std::size_t bytesAllocated() const;
+
+ private:
+  std::vector<std::vector<std::int32_t>> buffers_;  ///< one per thread's block of particles
+  std::vector<const std::int32_t*> first_;           ///< where particle i's neighbours start
+  std::vector<std::int32_t> count_;                  ///< how many
+};
+
+template <int D>
+template <class F>
+inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const {
+  const std::int32_t* js = first_[static_cast<std::size_t>(i)];
+  const std::int32_t n = count_[static_cast<std::size_t>(i)];
+  std::array<double, D> xi;
+  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  for (std::int32_t k = 0; k < n; ++k) {
+    const Index j = js[k];
+    std::array<double, D> xij;
+    double r2 = 0.0;  // the very arithmetic of CellList::forEachNeighbor
+    for (int d = 0; d < D; ++d) {
+      xij[d] = xi[d] - s.x[d][j];
+      r2 += xij[d] * xij[d];
+    }
+    f(j, xij, std::sqrt(r2));
+  }
+}
+
+extern template class NeighbourList<2>;
+extern template class NeighbourList<3>;
+
+}  // namespace sph
