@@ -41,10 +41,12 @@ struct MonaghanViscosity {
   /// @param vx   v_ij . x_ij
   /// @param r2   |x_ij|^2
   /// @param rhoBar  (rho_i + rho_j) / 2
+  /// Only approaching pairs (vx < 0) are damped. Computed for every pair and then selected, without
+  /// a branch: half the pairs approach, in no predictable order.
   double pi(double vx, double r2, double rhoBar) const {
-    if (vx >= 0.0) return 0.0;  // only approaching pairs are damped
     const double mu = h * vx / (r2 + 0.01 * h * h);
-    return (-alpha * c0 * mu + beta * mu * mu) / rhoBar;
+    const double value = (-alpha * c0 * mu + beta * mu * mu) / rhoBar;
+    return vx < 0.0 ? value : 0.0;
   }
 };
 

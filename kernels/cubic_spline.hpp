@@ -43,15 +43,17 @@ struct CubicSpline {
     return 0.0;
   }
 
-  /// (dW/dr) / r, so that grad_i W_ij = x_ij * gradFactor(r). Finite at r = 0.
+  /// (dW/dr) / r, so that grad_i W_ij = x_ij * gradFactor(r). Finite at r = 0. For r < 2h (what
+  /// the neighbour loops call it with) both pieces are computed and one is selected, without a
+  /// branch: which piece a pair needs is random, and a mispredicted branch costs more than the
+  /// division of the outer piece (the values are exactly those of the two-branch form).
   double gradFactor(double r) const {
     const double q = r * invH;
-    if (q < 1.0) return sigma * invH * invH * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -sigma * invH * 0.75 * t * t / r;
-    }
-    return 0.0;
+    const double inner = sigma * invH * invH * (-3.0 + 2.25 * q);
+    const double t = 2.0 - q;
+    const double outer = -sigma * invH * 0.75 * t * t / r;
+    const double value = q < 1.0 ? inner : outer;
+    return q < 2.0 ? value : 0.0;
   }
 };
 
