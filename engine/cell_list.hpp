@@ -46,6 +46,16 @@ class CellList {
 
   double cutoff() const { return cutoff_; }
   bool anyPeriodic() const { return anyPeriodic_; }
+  /// x_i - x_j along axis d exactly as the visitor computes it: the minimum image on a periodic
+  /// axis (NeighbourList recomputes x_ij with it).
+  double separation(int d, double xi, double xj) const {
+    double dx = xi - xj;
+    if (periodic_[d]) {
+      if (dx > halfPeriod_[d]) dx -= period_[d];
+      else if (dx < -halfPeriod_[d]) dx += period_[d];
+    }
+    return dx;
+  }
   Index cellCount() const { return static_cast<Index>(cellStart_.size()) - 1; }
   const std::array<Index, D>& gridSize() const { return n_; }
   /// Particle indices in cell order; cell c holds sorted()[cellStart(c) .. cellStart(c+1)).

@@ -2,63 +2,90 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace sph {
 
 template <int D>
+std::int32_t* NeighbourList<D>::Blocks::reserve(std::size_t more) {
+  if (blocks.empty()) blocks.emplace_back(kBlockEntries);
+  if (used + more <= blocks[current].size()) return blocks[current].data();
+  // Start the next block (reusing one from an earlier build if it is large enough) and carry
+  // the particle's neighbours found so far, so that they stay contiguous.
+  const std::size_t keep = used - start, need = keep + more;
+  const std::size_t next = current + 1;
+  if (next == blocks.size()) blocks.emplace_back(std::max(kBlockEntries, 2 * need));
+  else if (blocks[next].size() < need) blocks[next].assign(std::max(kBlockEntries, 2 * need), 0);
+  std::copy_n(blocks[current].data() + start, keep, blocks[next].data());
+  current = next;
+  start = 0;
+  used = keep;
+  return blocks[current].data();
+}
+
+template <int D>
+void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out) {
+  out.start = out.used;
+  if (cells.anyPeriodic()) {
+    // Periodic axes: the visitor itself (wrapped cells, minimum image) decides the pairs.
+    cells.forEachNeighbor(store, i, [&](Index j, const std::array<double, D>&, double) {
+      std::int32_t* data = out.reserve(1);
+      data[out.used++] = static_cast<std::int32_t>(j);
+    });
+  } else {
+    // The visitor's rows and candidates in its order, kept without a branch: every candidate is
+    // written, and the count advances only for a neighbour (r < cutoff, j != i) by the visitor's
+    // own test on the same r2 arithmetic, so the pairs are exactly its pairs.
+    const double cut2 = cells.cutoff() * cells.cutoff();
+    const auto& grid = cells.gridSize();
+    const std::int32_t* sorted = cells.sorted().data();
+    std::array<double, D> xi;
+    for (int d = 0; d < D; ++d) xi[d] = store.x[d][i];
+    auto row = [&](Index centre) {
+      const Index rowBegin = cells.cellStart(centre - 1), rowEnd = cells.cellStart(centre + 2);
+      std::int32_t* data = out.reserve(static_cast<std::size_t>(rowEnd - rowBegin));
+      std::size_t used = out.used;
+      for (Index k = rowBegin; k < rowEnd; ++k) {
+        const std::int32_t j = sorted[k];
+        double r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          const double xij = xi[d] - store.x[d][j];
+          r2 += xij * xij;
+        }
+        data[used] = j;
+        used += static_cast<std::size_t>((r2 < cut2) & (j != i));
+      }
+      out.used = used;
+    };
+    const Index c = cells.cellOf(store, i);
+    if constexpr (D == 2) {
+      for (Index dy = -1; dy <= 1; ++dy) row(c + dy * grid[0]);
+    } else {
+      for (Index dz = -1; dz <= 1; ++dz)
+        for (Index dy = -1; dy <= 1; ++dy) row(c + dy * grid[0] + dz * grid[0] * grid[1]);
+    }
+  }
+  count_[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(out.used - out.start);
+  first_[static_cast<std::size_t>(i)] = out.blocks[out.current].data() + out.start;
+}
+
+template <int D>
 void NeighbourList<D>::build(const ParticleStore<D>& store, const CellList<D>& cells) {
+  cells_ = &cells;
   const Index n = store.nFluid;
   first_.resize(static_cast<std::size_t>(n));
   count_.resize(static_cast<std::size_t>(n));
   const int threads = omp_get_max_threads();
-  if (static_cast<int>(buffers_.size()) < threads) buffers_.resize(static_cast<std::size_t>(threads));
-  const double cut2 = cells.cutoff() * cells.cutoff();
-  const auto& grid = cells.gridSize();
-  const std::int32_t* sorted = cells.sorted().data();
+  if (static_cast<int>(threads_.size()) < threads) threads_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     const Index begin = n * t / nt, end = n * (t + 1) / nt;
-    std::vector<std::int32_t>& buf = buffers_[static_cast<std::size_t>(t)];
-    std::size_t used = 0;
-    for (Index i = begin; i < end; ++i) {
-      const std::size_t before = used;
-      std::array<double, D> xi;
-      for (int d = 0; d < D; ++d) xi[d] = store.x[d][i];
-      // The visitor's rows and candidates in its order, kept without a branch: every candidate
-      // is written, and the count advances only for a neighbour (r < cutoff, j != i). The test
-      // is the visitor's own (same r2 arithmetic), so the pairs are exactly its pairs.
-      auto row = [&](Index centre) {
-        const Index rowBegin = cells.cellStart(centre - 1), rowEnd = cells.cellStart(centre + 2);
-        if (used + static_cast<std::size_t>(rowEnd - rowBegin) > buf.size())
-          buf.resize(2 * buf.size() + static_cast<std::size_t>(rowEnd - rowBegin) + 1024);
-        std::int32_t* out = buf.data();
-        for (Index k = rowBegin; k < rowEnd; ++k) {
-          const std::int32_t j = sorted[k];
-          double r2 = 0.0;
-          for (int d = 0; d < D; ++d) {
-            const double xij = xi[d] - store.x[d][j];
-            r2 += xij * xij;
-          }
-          out[used] = j;
-          used += static_cast<std::size_t>((r2 < cut2) & (j != i));
-        }
-      };
-      const Index c = cells.cellOf(store, i);
-      if constexpr (D == 2) {
-        for (Index dy = -1; dy <= 1; ++dy) row(c + dy * grid[0]);
-      } else {
-        for (Index dz = -1; dz <= 1; ++dz)
-          for (Index dy = -1; dy <= 1; ++dy) row(c + dy * grid[0] + dz * grid[0] * grid[1]);
-      }
-      count_[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(used - before);
-    }
-    // Pointers only now: the buffer may have moved while it grew.
-    const std::int32_t* next = buf.data();
-    for (Index i = begin; i < end; ++i) {
-      first_[static_cast<std::size_t>(i)] = next;
-      next += count_[static_cast<std::size_t>(i)];
-    }
+    Blocks& out = threads_[static_cast<std::size_t>(t)];
+    out.current = 0;
+    out.used = 0;
+    for (Index i = begin; i < end; ++i) collect(store, cells, i, out);
   }
 }
 
@@ -72,7 +99,8 @@ Eigen::Index NeighbourList<D>::pairs() const {
 template <int D>
 std::size_t NeighbourList<D>::bytesAllocated() const {
   std::size_t bytes = first_.capacity() * sizeof(const std::int32_t*) + count_.capacity() * sizeof(std::int32_t);
-  for (const auto& b : buffers_) bytes += b.capacity() * sizeof(std::int32_t);
+  for (const auto& t : threads_)
+    for (const auto& b : t.blocks) bytes += b.capacity() * sizeof(std::int32_t);
   return bytes;
 }
 

@@ -7,8 +7,10 @@
 /// the accept/reject branch is unpredictable; with a list, that scan is done once per step instead
 /// of once per sweep, and the sweeps run over exactly the neighbours without a branch.
 /// Only the indices j are kept (4 bytes a pair): x_ij and r are recomputed by the same arithmetic
-/// as the cell list's visitor, so a sweep over the list gives bit for bit the cell scan's result
-/// (same pairs, same order, same x_ij and r).
+/// as the cell list's visitor (the minimum image on periodic axes, CellList::separation), so a
+/// sweep over the list gives bit for bit the cell scan's result (same pairs, order, x_ij and r).
+/// Storage: fixed-size blocks per thread, allocated once and reused, a particle's neighbours
+/// contiguous inside one block: no reallocation while building, and about 4 bytes a pair in all.
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -26,7 +28,8 @@ class NeighbourList {
   using Index = Eigen::Index;
 
   /// Collect the neighbours of fluid particles [0, store.nFluid) from `cells` (built for `store`),
-  /// in the visitor's order. OpenMP: each thread fills its own buffer for a block of particles.
+  /// in the visitor's order. OpenMP: each thread fills its own blocks for a range of particles.
+  /// `cells` must outlive the list's use (x_ij on periodic axes is taken from it).
   void build(const ParticleStore<D>& store, const CellList<D>& cells);
 
   /// Call f(j, x_ij, r_ij) for every neighbour j of fluid particle i, as CellList::forEachNeighbor.
@@ -36,13 +39,27 @@ class NeighbourList {
   Index particles() const { return static_cast<Index>(count_.size()); }
   /// Pairs held (i fluid, any j).
   Index pairs() const;
-  /// Bytes of the index buffers, per-particle pointers and counts (capacity counted: it is kept).
+  /// Bytes of the blocks, per-particle pointers and counts (all kept from step to step).
   std::size_t bytesAllocated() const;
 
  private:
-  std::vector<std::vector<std::int32_t>> buffers_;  ///< one per thread's block of particles
-  std::vector<const std::int32_t*> first_;           ///< where particle i's neighbours start
-  std::vector<std::int32_t> count_;                  ///< how many
+  /// One thread's storage: blocks of indices, filled in order, reused by the next build.
+  struct Blocks {
+    std::vector<std::vector<std::int32_t>> blocks;
+    std::size_t current = 0, used = 0;  ///< block being filled, entries used in it
+    std::size_t start = 0;              ///< where the particle being collected starts in it
+    /// Room for `more` entries after the current particle's, moving those to a fresh block if
+    /// needed (they stay contiguous); returns the current block's data.
+    std::int32_t* reserve(std::size_t more);
+  };
+  static constexpr std::size_t kBlockEntries = std::size_t{1} << 16;  ///< 256 KiB
+
+  void collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out);
+
+  std::vector<Blocks> threads_;
+  std::vector<const std::int32_t*> first_;  ///< where particle i's neighbours start
+  std::vector<std::int32_t> count_;         ///< how many
+  const CellList<D>* cells_ = nullptr;
 };
 
 template <int D>
@@ -52,6 +69,19 @@ inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i
   const std::int32_t n = count_[static_cast<std::size_t>(i)];
   std::array<double, D> xi;
   for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  if (cells_->anyPeriodic()) {
+    for (std::int32_t k = 0; k < n; ++k) {
+      const Index j = js[k];
+      std::array<double, D> xij;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        xij[d] = cells_->separation(d, xi[d], s.x[d][j]);
+        r2 += xij[d] * xij[d];
+      }
+      f(j, xij, std::sqrt(r2));
+    }
+    return;
+  }
   for (std::int32_t k = 0; k < n; ++k) {
     const Index j = js[k];
     std::array<double, D> xij;
