@@ -42,10 +42,14 @@ struct MonaghanViscosity {
   /// @param r2   |x_ij|^2
   /// @param rhoBar  (rho_i + rho_j) / 2
   /// Only approaching pairs (vx < 0) are damped. Computed for every pair and then selected, without
-  /// a branch: half the pairs approach, in no predictable order.
+  /// a branch: half the pairs approach, in no predictable order. With den = r^2 + 0.01 h^2,
+  ///   Pi = (-alpha c0 h vx den + beta h^2 vx^2) / (den^2 rhoBar),
+  /// the same value as the two-division form above to round-off, with one division (the
+  /// divider is the pair loops' narrowest unit).
   double pi(double vx, double r2, double rhoBar) const {
-    const double mu = h * vx / (r2 + 0.01 * h * h);
-    const double value = (-alpha * c0 * mu + beta * mu * mu) / rhoBar;
+    const double den = r2 + 0.01 * h * h;
+    const double hvx = h * vx;
+    const double value = (-alpha * c0 * hvx * den + beta * hvx * hvx) / (den * den * rhoBar);
     return vx < 0.0 ? value : 0.0;
   }
 };
