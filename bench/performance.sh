@@ -13,7 +13,7 @@ common=(--benchmark_repetitions=3 --benchmark_enable_random_interleaving=true --
         --benchmark_out_format=json)
 # Every pass and neighbour benchmark, 2D and 3D, N = 1e4..1e6, 1 and 2 threads (brute force apart).
 ./build/sph_bench "${common[@]}" --benchmark_out=$out/passes.json \
-  --benchmark_filter='^BM_(CellListBuild|NeighbourSum|NeighbourSum_Shuffled|EquationOfState|WallPressure|VelocityGradient|Continuity|Momentum|Energy|Hydro|Hydro_Dynamic|Momentum_Shuffled|Momentum_NaiveAoS|WriteVtu)/' > $out/passes.txt
+  --benchmark_filter='^BM_(CellListBuild|NeighbourListBuild|NeighbourSum|NeighbourSum_Shuffled|EquationOfState|WallPressure|VelocityGradient|VelocityGradient_CellScan|Continuity|Momentum|Energy|Hydro|Hydro_CellScan|Hydro_Dynamic|Momentum_Shuffled|Momentum_NaiveAoS|WriteVtu)/' > $out/passes.txt
 # Brute force against the cell list in the same run; O(N^2) at 1e5 costs ~10 s a sweep, so there on 2 threads only.
 ./build/sph_bench "${common[@]}" --benchmark_out=$out/brute.json \
   --benchmark_filter='^BM_NeighbourSum(_BruteForce)?/2d/N:10000/|^BM_NeighbourSum/2d/N:100000/|^BM_NeighbourSum_BruteForce/2d/N:100000/threads:2' > $out/brute.txt

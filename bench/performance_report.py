@@ -143,17 +143,17 @@ w("## Whole steps (BM_Step)")
 w("")
 w("Items = all particles (fluid, wall, dummy) advanced one step. Pass columns: share of the step.")
 w("")
-w("| scene | N (all) | threads | ms/step | particle-steps/s | ns per particle-step | cell list | velocity gradient | hydro | wall passes | integrate |")
-w("|---|---|---|---|---|---|---|---|---|---|---|")
+w("| scene | N (all) | threads | ms/step | particle-steps/s | ns per particle-step | cell list | neighbour list | velocity gradient | hydro | wall passes | integrate |")
+w("|---|---|---|---|---|---|---|---|---|---|---|---|")
 rows = [("drop, dx = 0.2 mm, h/dx = 1.3", drop[t], t) for t in (1, 2)]
 rows += [(f"dam break 2D, {n:.0e} fluid", dam[(n, t)], t) for n in (10000, 100000, 1000000) for t in (1, 2)]
 for name, b, t in rows:
     if not b:
         continue
-    share = lambda c: f"{100 * b[c] / b['seconds']:.0f}%"
+    share = lambda c: f"{100 * b.get(c, 0.0) / b['seconds']:.0f}%"
     walls = (b["s_wall_pressure"] + b["s_wall_stress"]) / b["seconds"]
     w(f"| {name} | {b['particles']:.0f} | {t} | {1e3 * b['seconds']:.3g} | {fmt_rate(b['items_per_second'])} | "
-      f"{1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
+      f"{1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_neighbour_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
       f"{100 * walls:.0f}% | {share('s_integrate')} |")
 w("")
 
@@ -164,7 +164,7 @@ w("Items = fluid particles (wall particles for BM_WallPressure). Pairs = neighbo
 w("Continuity, momentum and energy run fused in one sweep in the engine (BM_Hydro); their own")
 w("benchmarks time that sweep compiled with only the one term (energy needs the full pair force).")
 w("")
-families = ["BM_CellListBuild", "BM_NeighbourSum", "BM_EquationOfState", "BM_WallPressure", "BM_VelocityGradient",
+families = ["BM_CellListBuild", "BM_NeighbourListBuild", "BM_NeighbourSum", "BM_EquationOfState", "BM_WallPressure", "BM_VelocityGradient",
             "BM_Continuity", "BM_Momentum", "BM_Energy", "BM_Hydro"]
 for dim in ("2d", "3d"):
     w(f"### {dim.upper()}")
@@ -210,6 +210,29 @@ for dim in ("2d", "3d"):
         for t in (1, 2):
             ratio_row("momentum: cell-sorted vs shuffled particles", passes, "BM_Momentum", "BM_Momentum_Shuffled", dim, n, t)
             ratio_row("neighbour sum: cell-sorted vs shuffled", passes, "BM_NeighbourSum", "BM_NeighbourSum_Shuffled", dim, n, t)
+for dim in ("2d", "3d"):
+    for n in (10000, 100000, 1000000):
+        for t in (1, 2):
+            ratio_row("hydro sweep: neighbour list vs cell scan", passes, "BM_Hydro", "BM_Hydro_CellScan", dim, n, t)
+            ratio_row("velocity gradient: neighbour list vs cell scan", passes, "BM_VelocityGradient", "BM_VelocityGradient_CellScan", dim, n, t)
+w("")
+w("The list is built once a step (BM_NeighbourListBuild) and then used by both sweeps: per step it")
+w("saves (cell-scan sweeps) - (list sweeps) - (list build); see the table below.")
+w("")
+w("| dim | N | threads | two sweeps by cell scan (ms) | list build + two sweeps over it (ms) | ratio |")
+w("|---|---|---|---|---|---|")
+for dim in ("2d", "3d"):
+    for n in (10000, 100000, 1000000):
+        for t in (1, 2):
+            cs = [get(passes, f, dim, n, t) for f in ("BM_VelocityGradient_CellScan", "BM_Hydro_CellScan")]
+            nl = [get(passes, f, dim, n, t) for f in ("BM_NeighbourListBuild", "BM_VelocityGradient", "BM_Hydro")]
+            if all(cs) and all(nl):
+                a = sum(b["seconds"] for b in cs)
+                b_ = sum(b["seconds"] for b in nl)
+                w(f"| {dim} | {n:.0e} | {t} | {1e3 * a:.3g} | {1e3 * b_:.3g} | {a / b_:.2f} |")
+w("")
+w("| comparison | dim | N | threads | engine ms | baseline ms | ratio |")
+w("|---|---|---|---|---|---|---|")
 for dim in ("2d", "3d"):
     for n in (100000, 1000000):
         ratio_row("hydro sweep: static vs dynamic(64) scheduling", passes, "BM_Hydro", "BM_Hydro_Dynamic", dim, n, 2)
@@ -286,17 +309,17 @@ mom = get(passes, "BM_Momentum", "2d", 100000, 2)
 mom1 = get(passes, "BM_Momentum", "2d", 100000, 1)
 ghz = ctx["mhz_per_cpu"] / 1000.0
 cores = ctx["num_cpus"]
-# Per neighbour pair of the 2D momentum sweep (pressure + stress + Monaghan AV + gravity), counted
-# from the source (cell_list.hpp, cubic_spline.hpp, pair_force.hpp, artificial_viscosity.hpp):
-# distance 6, sqrt 1, kernel gradient 4 + 0.75 div (3/4 of neighbours lie at q > 1), 1/rho_j^2 2,
-# v_ij and v.x 6, r2 again 4, pressure term 2, Monaghan AV (half the pairs approach) 0.5 x 12,
-# F = iso x 2, stress 4 x 5 = 20, scaling 3, sum 2: ~58; plus the ~2 rejected candidates per pair
-# at 6 each: ~70 flops per pair (divisions and square roots counted as one flop each).
-FLOPS_PER_PAIR = 70
-# Bytes per pair from cache: j's x (2), vPred (2), rhoPred, p, m, tau (3) = 10 doubles + a 4-byte
-# index; each rejected candidate x (2 doubles) + index. From memory (each particle's data read
-# once per sweep while its cell rows are in cache): ~12 doubles read or written per particle.
-BYTES_PER_PAIR_CACHE = 84 + 2 * 20
+# Per neighbour pair of the 2D momentum sweep over the neighbour list (pressure + stress + Monaghan
+# AV + gravity), counted from the source (neighbour_list.hpp, cubic_spline.hpp, pair_force.hpp,
+# artificial_viscosity.hpp; loop-invariant constants taken as hoisted): x_ij, r^2 6, sqrt 1,
+# kernel gradient (both pieces, branch-free) 8, 1/rho_j^2 2, v_ij and v.x 6, r^2 again 4, pressure
+# term 2, Monaghan AV (every pair, branch-free, one division) 13, F = iso x 2, stress 4 x 5 = 20,
+# scaling 3, sum 2: ~69 flops per pair, of which 3 divisions and 1 square root (counted as one each).
+FLOPS_PER_PAIR = 69
+# Bytes per pair from cache: the 4-byte index j, then j's x (2), vPred (2), rhoPred, p, m, tau (3):
+# 10 doubles. From memory (each particle's data read once per sweep while its neighbours' rows
+# are in cache): ~12 doubles read or written per particle, plus its list entries (4 B a pair).
+BYTES_PER_PAIR_CACHE = 84
 BYTES_PER_PARTICLE_DRAM = 12 * 8
 w("## Roofline-style estimate (momentum loop, 2D)")
 w("")
@@ -306,21 +329,24 @@ if mom and mom1:
     gflops = pps * FLOPS_PER_PAIR / 1e9
     scalar_peak = 2 * ghz * cores  # two scalar double FP ops a cycle a core (ports 0 and 1)
     vector_peak = 16 * ghz * cores  # one 512-bit FMA a cycle: 8 lanes x 2 flops
-    dram_bw = pps / pairs_per_particle * BYTES_PER_PARTICLE_DRAM / 1e9
+    dram_bw = (pps / pairs_per_particle * BYTES_PER_PARTICLE_DRAM + 4 * pps) / 1e9
     w(f"- work per neighbour pair (counted from the source; divisions and square roots as one flop each): "
       f"about {FLOPS_PER_PAIR} flops, {BYTES_PER_PAIR_CACHE} bytes loaded from cache, and from memory about "
-      f"{BYTES_PER_PARTICLE_DRAM} bytes per particle, i.e. {BYTES_PER_PARTICLE_DRAM / pairs_per_particle:.1f} bytes per pair "
-      f"({pairs_per_particle:.1f} pairs per particle): arithmetic intensity ~{FLOPS_PER_PAIR * pairs_per_particle / BYTES_PER_PARTICLE_DRAM:.0f} flop/byte against memory, "
+      f"{BYTES_PER_PARTICLE_DRAM} bytes per particle plus the 4-byte list entry, i.e. {BYTES_PER_PARTICLE_DRAM / pairs_per_particle + 4:.1f} bytes per pair "
+      f"({pairs_per_particle:.1f} pairs per particle): arithmetic intensity ~{FLOPS_PER_PAIR / (BYTES_PER_PARTICLE_DRAM / pairs_per_particle + 4):.0f} flop/byte against memory, "
       f"so the loop is bound by the core, not by memory bandwidth.")
     w(f"- measured (BM_Momentum 2D, N = 1e5, 2 threads): {pps / 1e6:.0f} M pairs/s = {gflops:.1f} GFlop/s, "
       f"{1e9 * cores * ghz / pps:.0f} cycles per pair per core; memory traffic ~{dram_bw:.2f} GB/s.")
     w(f"- peak at {ghz:.1f} GHz x {cores} cores: {scalar_peak:.1f} GFlop/s scalar (2 double ops a cycle a core), "
       f"{vector_peak:.0f} GFlop/s with 512-bit FMA (16 flops a cycle a core). The loop reaches "
       f"{100 * gflops / scalar_peak:.0f}% of the scalar peak and {100 * gflops / vector_peak:.1f}% of the vector peak.")
-    w("- what limits it: the pair loop is scalar (the compiler does not vectorise a gather over a")
-    w("  variable-length neighbour range with branches), it has ~3 divisions/square roots per pair")
-    w("  (the divider retires one double division every ~4-5 cycles), a data-dependent branch (Monaghan AV,")
-    w("  cubic spline's two pieces) and the cell scan's rejected candidates (a third of the distance work).")
+    w("- what limits it: the pair loop is scalar (GCC does not vectorise the gather over a")
+    w("  variable-length neighbour range), and each pair needs 3 divisions and 1 square root: the")
+    w("  divider retires one double division or square root every ~4-6 cycles, so ~16-24 of the")
+    w("  cycles per pair above are the divider's alone. The data-dependent branches (Monaghan AV,")
+    w("  the cubic spline's two pieces) are selects now (valgrind's branch simulation: 465 k -> 170 k")
+    w("  mispredicted branches per drop step), and the cell scan's rejected candidates are paid once")
+    w("  a step by the neighbour-list build instead of in both sweeps.")
 w("")
 w("## Whole runs: bench/run_time.sh")
 w("")
