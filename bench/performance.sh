@@ -2,7 +2,7 @@
 # One command: regenerate bench/results/performance.md and its plots (PNG). Runs sph_bench
 # (medians of 3 repetitions, randomly interleaved so the shared machine's drift hits every
 # benchmark alike), bench/run_time.sh and bench/peers/compare.sh, then
-# bench/performance_report.py. About 15-20 minutes on 2 cores.
+# bench/performance_report.py. About 15 minutes on 2 cores (more when the machine is shared).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/sph_bench ] || bash scripts/setup.sh
@@ -11,9 +11,12 @@ out=bench/results/performance
 mkdir -p "$out"
 common=(--benchmark_repetitions=3 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
         --benchmark_out_format=json)
-# Every pass and neighbour benchmark, 2D and 3D, N = 1e4..1e6, 1 and 2 threads (brute force apart).
+# Every pass and neighbour benchmark, 2D and 3D, N = 1e4 and 1e5, 1 and 2 threads; at N = 1e6 (2D)
+# the neighbour search and the two fluid sweeps. (The 3D 1e6 cases are in sph_bench too, ~2-5 s a
+# sweep each; left out here to keep this under ~15 minutes on the shared machine.)
+fams='CellListBuild|NeighbourListBuild|NeighbourSum|NeighbourSum_Shuffled|EquationOfState|WallPressure|VelocityGradient|VelocityGradient_CellScan|Continuity|Momentum|Energy|Hydro|Hydro_CellScan|Hydro_Dynamic|Momentum_Shuffled|Momentum_NaiveAoS'
 ./build/sph_bench "${common[@]}" --benchmark_out=$out/passes.json \
-  --benchmark_filter='^BM_(CellListBuild|NeighbourListBuild|NeighbourSum|NeighbourSum_Shuffled|EquationOfState|WallPressure|VelocityGradient|VelocityGradient_CellScan|Continuity|Momentum|Energy|Hydro|Hydro_CellScan|Hydro_Dynamic|Momentum_Shuffled|Momentum_NaiveAoS|WriteVtu)/' > $out/passes.txt
+  --benchmark_filter="^BM_($fams)/[23]d/N:(10000|100000)/|^BM_(CellListBuild|NeighbourListBuild|NeighbourSum|VelocityGradient|Hydro|Hydro_CellScan|Momentum|Momentum_NaiveAoS)/2d/N:1000000/|^BM_WriteVtu/" > $out/passes.txt
 # Brute force against the cell list in the same run; O(N^2) at 1e5 costs ~10 s a sweep, so there on 2 threads only.
 ./build/sph_bench "${common[@]}" --benchmark_out=$out/brute.json \
   --benchmark_filter='^BM_NeighbourSum(_BruteForce)?/2d/N:10000/|^BM_NeighbourSum/2d/N:100000/|^BM_NeighbourSum_BruteForce/2d/N:100000/threads:2' > $out/brute.txt

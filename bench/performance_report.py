@@ -35,7 +35,9 @@ def load(name):
                 key["N"] = int(p[2:])
             elif p.startswith("threads:"):
                 key["threads"] = int(p[8:])
-        b["seconds"] = b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+        unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+        b["seconds"] = b["real_time"] * unit
+        b["cpu_seconds"] = b["cpu_time"] * unit  # the main thread's CPU time
         rows[(key["family"], key["dim"], key["N"], key["threads"])] = b
     return data["context"], rows
 
@@ -70,10 +72,13 @@ compiler = subprocess.run([cmake_cache("CMAKE_CXX_COMPILER"), "--version"], capt
 native = cmake_cache("SPH_NATIVE")
 w("# Performance: Google Benchmarks, scaling, whole runs, a peer")
 w("")
-w("Regenerate with `bash bench/performance.sh` (about 20 minutes). Every figure is the median of 3")
+w("Regenerate with `bash bench/performance.sh` (about 15 minutes). Every figure is the median of 3")
 w("repetitions in one `sph_bench` run (random interleaving), wall-clock time (`UseRealTime`),")
 w("`OMP_WAIT_POLICY=passive`. The machine is shared (2 cores, several agents): ratios measured in")
 w("the same run are more trustworthy than absolute rates; the load average at the start is given.")
+w("Under load the wall time of a 1-thread benchmark includes time the process waited for a core;")
+w("its CPU time (given beside it as \"CPU ms\") is what the code itself took. For 2 threads the")
+w("CPU column is the main thread's CPU time only (its half of the work).")
 w("")
 w(f"- machine: {model}, {ctx['num_cpus']} cores at {ctx['mhz_per_cpu']} MHz, caches "
   + ", ".join(f"L{c['level']} {c['type'][0].lower()} {c['size'] // 1024} KiB" for c in ctx["caches"]))
@@ -107,6 +112,10 @@ floors = []
 if drop[2]:
     r = drop[2]["items_per_second"]
     floors.append(("BM_Step drop (h/dx = 1.3), 2 threads", ">= 5 M particle-steps/s", f"{r / 1e6:.2f} M", r >= 5e6))
+if drop[2]:
+    est = drop[2]["particles"] / drop[2]["cpu_seconds"]
+    floors.append(("  (estimate: the same from the main thread's CPU time, i.e. without waiting for a core)",
+                   ">= 5 M particle-steps/s", f"{est / 1e6:.2f} M", est >= 5e6))
 if peer_ratio:
     floors.append(("sph / PySPH, same drop, 2 threads (bench/peers)", ">= 4x", f"{peer_ratio:.2f}x", peer_ratio >= 4))
 if drop[2]:
@@ -143,8 +152,8 @@ w("## Whole steps (BM_Step)")
 w("")
 w("Items = all particles (fluid, wall, dummy) advanced one step. Pass columns: share of the step.")
 w("")
-w("| scene | N (all) | threads | ms/step | particle-steps/s | ns per particle-step | cell list | neighbour list | velocity gradient | hydro | wall passes | integrate |")
-w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+w("| scene | N (all) | threads | ms/step | CPU ms/step | particle-steps/s | ns per particle-step | cell list | neighbour list | velocity gradient | hydro | wall passes | integrate |")
+w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 rows = [("drop, dx = 0.2 mm, h/dx = 1.3", drop[t], t) for t in (1, 2)]
 rows += [(f"dam break 2D, {n:.0e} fluid", dam[(n, t)], t) for n in (10000, 100000, 1000000) for t in (1, 2)]
 for name, b, t in rows:
@@ -152,7 +161,7 @@ for name, b, t in rows:
         continue
     share = lambda c: f"{100 * b.get(c, 0.0) / b['seconds']:.0f}%"
     walls = (b["s_wall_pressure"] + b["s_wall_stress"]) / b["seconds"]
-    w(f"| {name} | {b['particles']:.0f} | {t} | {1e3 * b['seconds']:.3g} | {fmt_rate(b['items_per_second'])} | "
+    w(f"| {name} | {b['particles']:.0f} | {t} | {1e3 * b['seconds']:.3g} | {1e3 * b['cpu_seconds']:.3g} | {fmt_rate(b['items_per_second'])} | "
       f"{1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_neighbour_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
       f"{100 * walls:.0f}% | {share('s_integrate')} |")
 w("")
@@ -169,16 +178,19 @@ families = ["BM_CellListBuild", "BM_NeighbourListBuild", "BM_NeighbourSum", "BM_
 for dim in ("2d", "3d"):
     w(f"### {dim.upper()}")
     w("")
-    w("| benchmark | N | ms (1 thread) | ms (2 threads) | speedup | items/s (2 thr) | pairs/s (2 thr) |")
-    w("|---|---|---|---|---|---|---|")
+    w("| benchmark | N | ms (1 thread) | CPU ms (1 thr) | ms (2 threads) | speedup | items/s (2 thr) | pairs/s (2 thr) | pairs/s (1 thr, CPU) |")
+    w("|---|---|---|---|---|---|---|---|---|")
     for f in families:
         for n in (10000, 100000, 1000000):
             a, b = get(passes, f, dim, n, 1), get(passes, f, dim, n, 2)
             if not a or not b:
                 continue
             pairs = fmt_rate(b["pairs_per_second"]) if "pairs_per_second" in b else ""
-            w(f"| {f} | {n:.0e} | {1e3 * a['seconds']:.3g} | {1e3 * b['seconds']:.3g} | {a['seconds'] / b['seconds']:.2f} | "
-              f"{fmt_rate(b['items_per_second'])} | {pairs} |")
+            cpu_pairs = ""
+            if "pairs_per_second" in a:
+                cpu_pairs = fmt_rate(a["pairs_per_second"] * a["seconds"] / a["cpu_seconds"])
+            w(f"| {f} | {n:.0e} | {1e3 * a['seconds']:.3g} | {1e3 * a['cpu_seconds']:.3g} | {1e3 * b['seconds']:.3g} | {a['seconds'] / b['seconds']:.2f} | "
+              f"{fmt_rate(b['items_per_second'])} | {pairs} | {cpu_pairs} |")
     w("")
     ns = get(passes, "BM_NeighbourSum", dim, 100000, 1)
     if ns:
@@ -189,14 +201,15 @@ for dim in ("2d", "3d"):
 # ---------------------------------------------------------------- baselines and locality
 w("## Baselines and variants, same run (ratio = baseline time / engine time)")
 w("")
-w("| comparison | dim | N | threads | engine ms | baseline ms | ratio |")
-w("|---|---|---|---|---|---|---|")
+w("| comparison | dim | N | threads | engine ms | baseline ms | ratio | ratio of CPU times |")
+w("|---|---|---|---|---|---|---|---|")
 
 
 def ratio_row(label, rows, fam_engine, fam_base, dim, n, t):
     a, b = get(rows, fam_engine, dim, n, t), get(rows, fam_base, dim, n, t)
     if a and b:
-        w(f"| {label} | {dim} | {n:.0e} | {t} | {1e3 * a['seconds']:.3g} | {1e3 * b['seconds']:.3g} | {b['seconds'] / a['seconds']:.2f} |")
+        w(f"| {label} | {dim} | {n:.0e} | {t} | {1e3 * a['seconds']:.3g} | {1e3 * b['seconds']:.3g} | {b['seconds'] / a['seconds']:.2f} | "
+          f"{b['cpu_seconds'] / a['cpu_seconds']:.2f} |")
 
 
 for n, t in ((10000, 1), (10000, 2), (100000, 2)):
@@ -231,8 +244,8 @@ for dim in ("2d", "3d"):
                 b_ = sum(b["seconds"] for b in nl)
                 w(f"| {dim} | {n:.0e} | {t} | {1e3 * a:.3g} | {1e3 * b_:.3g} | {a / b_:.2f} |")
 w("")
-w("| comparison | dim | N | threads | engine ms | baseline ms | ratio |")
-w("|---|---|---|---|---|---|---|")
+w("| comparison | dim | N | threads | engine ms | baseline ms | ratio | ratio of CPU times |")
+w("|---|---|---|---|---|---|---|---|")
 for dim in ("2d", "3d"):
     for n in (100000, 1000000):
         ratio_row("hydro sweep: static vs dynamic(64) scheduling", passes, "BM_Hydro", "BM_Hydro_Dynamic", dim, n, 2)
