@@ -3,6 +3,12 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
+
+#if defined(__AVX512F__) && defined(__AVX512VL__) && !defined(SPH_SCALAR_LIST_CHECK)
+#include <immintrin.h>
+#define SPH_NEIGHBOUR_LIST_AVX512 1
+#endif
 
 namespace sph {
 
@@ -45,7 +51,29 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
       const Index rowBegin = cells.cellStart(centre - 1), rowEnd = cells.cellStart(centre + 2);
       std::int32_t* data = out.reserve(static_cast<std::size_t>(rowEnd - rowBegin));
       std::size_t used = out.used;
-      for (Index k = rowBegin; k < rowEnd; ++k) {
+      Index k = rowBegin;
+#ifdef SPH_NEIGHBOUR_LIST_AVX512
+      // Eight candidates at a time: gather x_j, the same r2 arithmetic (0 + dx0^2 + dx1^2 ...,
+      // no fused multiply-add), and a compress-store of the accepted j in order: exactly the
+      // scalar loop's result below, without its per-candidate work.
+      const __m512d cut2v = _mm512_set1_pd(cut2);
+      const __m256i self = _mm256_set1_epi32(static_cast<std::int32_t>(i));
+      __m512d xiv[D];
+      for (int d = 0; d < D; ++d) xiv[d] = _mm512_set1_pd(xi[d]);
+      for (; k + 8 <= rowEnd; k += 8) {
+        const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sorted + k));
+        __m512d r2 = _mm512_setzero_pd();
+        for (int d = 0; d < D; ++d) {
+          const __m512d dx = _mm512_sub_pd(xiv[d], _mm512_i32gather_pd(jv, store.x[d].data(), 8));
+          r2 = _mm512_add_pd(r2, _mm512_mul_pd(dx, dx));
+        }
+        const __mmask8 keep = static_cast<__mmask8>(_mm512_cmp_pd_mask(r2, cut2v, _CMP_LT_OQ) &
+                                                    ~_mm256_cmpeq_epi32_mask(jv, self));
+        _mm256_mask_compressstoreu_epi32(data + used, keep, jv);
+        used += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(keep)));
+      }
+#endif
+      for (; k < rowEnd; ++k) {
         const std::int32_t j = sorted[k];
         double r2 = 0.0;
         for (int d = 0; d < D; ++d) {
