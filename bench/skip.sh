@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/sph_bench ] || bash scripts/setup.sh
 mkdir -p bench/results
-OMP_WAIT_POLICY=passive ./build/sph_bench --benchmark_filter='BM_Step' --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+OMP_WAIT_POLICY=passive ./build/sph_bench --benchmark_filter='^BM_Step_(Drop|EllipticalDrop)' --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
   --benchmark_report_aggregates_only=true --benchmark_out=bench/results/skip.json --benchmark_out_format=json
 /usr/bin/python3 bench/skip_report.py bench/results/skip.json > bench/results/skip.md
 cat bench/results/skip.md
