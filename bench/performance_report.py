@@ -318,23 +318,23 @@ w("![speedup from 1 to 2 threads](performance/speedup.png)")
 w("")
 
 # ---------------------------------------------------------------- roofline
-mom = get(passes, "BM_Momentum", "2d", 100000, 2)
-mom1 = get(passes, "BM_Momentum", "2d", 100000, 1)
+mom = get(passes, "BM_Hydro", "2d", 100000, 2)
+mom1 = get(passes, "BM_Hydro", "2d", 100000, 1)
 ghz = ctx["mhz_per_cpu"] / 1000.0
 cores = ctx["num_cpus"]
-# Per neighbour pair of the 2D momentum sweep over the neighbour list (pressure + stress + Monaghan
-# AV + gravity), counted from the source (neighbour_list.hpp, cubic_spline.hpp, pair_force.hpp,
-# artificial_viscosity.hpp; loop-invariant constants taken as hoisted): x_ij, r^2 6, sqrt 1,
-# kernel gradient (both pieces, branch-free) 8, 1/rho_j^2 2, v_ij and v.x 6, r^2 again 4, pressure
-# term 2, Monaghan AV (every pair, branch-free, one division) 13, F = iso x 2, stress 4 x 5 = 20,
-# scaling 3, sum 2: ~69 flops per pair, of which 3 divisions and 1 square root (counted as one each).
-FLOPS_PER_PAIR = 69
+# Per neighbour pair of the 2D fused hydro sweep over the neighbour list (pressure + stress +
+# Monaghan AV + gravity + continuity + energy), counted in the compiled loop (objdump -d of
+# hydroPass<2, HydroTerms<true,true,true,true,true>, NeighbourList<2>>: all scalar double
+# instructions; the body appears twice, for periodic and plain x_ij): ~25 multiplies, ~17 adds or
+# subtracts, 2-3 divisions and 1 square root per pair, i.e. ~45 flops (a division or square root
+# counted as one).
+FLOPS_PER_PAIR = 45
 # Bytes per pair from cache: the 4-byte index j, then j's x (2), vPred (2), rhoPred, p, m, tau (3):
 # 10 doubles. From memory (each particle's data read once per sweep while its neighbours' rows
 # are in cache): ~12 doubles read or written per particle, plus its list entries (4 B a pair).
 BYTES_PER_PAIR_CACHE = 84
 BYTES_PER_PARTICLE_DRAM = 12 * 8
-w("## Roofline-style estimate (momentum loop, 2D)")
+w("## Roofline-style estimate (the fused hydro sweep: momentum + continuity + energy, 2D)")
 w("")
 if mom and mom1:
     pps = mom["pairs_per_second"]
@@ -343,23 +343,30 @@ if mom and mom1:
     scalar_peak = 2 * ghz * cores  # two scalar double FP ops a cycle a core (ports 0 and 1)
     vector_peak = 16 * ghz * cores  # one 512-bit FMA a cycle: 8 lanes x 2 flops
     dram_bw = (pps / pairs_per_particle * BYTES_PER_PARTICLE_DRAM + 4 * pps) / 1e9
-    w(f"- work per neighbour pair (counted from the source; divisions and square roots as one flop each): "
+    w(f"- work per neighbour pair (counted in the compiled loop; divisions and square roots as one flop each): "
       f"about {FLOPS_PER_PAIR} flops, {BYTES_PER_PAIR_CACHE} bytes loaded from cache, and from memory about "
       f"{BYTES_PER_PARTICLE_DRAM} bytes per particle plus the 4-byte list entry, i.e. {BYTES_PER_PARTICLE_DRAM / pairs_per_particle + 4:.1f} bytes per pair "
       f"({pairs_per_particle:.1f} pairs per particle): arithmetic intensity ~{FLOPS_PER_PAIR / (BYTES_PER_PARTICLE_DRAM / pairs_per_particle + 4):.0f} flop/byte against memory, "
       f"so the loop is bound by the core, not by memory bandwidth.")
-    w(f"- measured (BM_Momentum 2D, N = 1e5, 2 threads): {pps / 1e6:.0f} M pairs/s = {gflops:.1f} GFlop/s, "
+    w(f"- measured (BM_Hydro 2D, N = 1e5, 2 threads, wall time on the shared machine): {pps / 1e6:.0f} M pairs/s = {gflops:.1f} GFlop/s, "
       f"{1e9 * cores * ghz / pps:.0f} cycles per pair per core; memory traffic ~{dram_bw:.2f} GB/s.")
+    pps1 = mom1["pairs_per_second"] * mom1["seconds"] / mom1["cpu_seconds"]
+    w(f"- the code's own speed, from the 1-thread run's CPU time (no waiting for a core): {pps1 / 1e6:.0f} M pairs/s "
+      f"on one core = {pps1 * FLOPS_PER_PAIR / 1e9:.1f} GFlop/s, {1e9 * ghz / pps1:.0f} cycles per pair; "
+      f"{100 * pps1 * FLOPS_PER_PAIR / 1e9 / (2 * ghz):.0f}% of one core's scalar peak, "
+      f"{100 * pps1 * FLOPS_PER_PAIR / 1e9 / (16 * ghz):.1f}% of its vector peak.")
     w(f"- peak at {ghz:.1f} GHz x {cores} cores: {scalar_peak:.1f} GFlop/s scalar (2 double ops a cycle a core), "
       f"{vector_peak:.0f} GFlop/s with 512-bit FMA (16 flops a cycle a core). The loop reaches "
       f"{100 * gflops / scalar_peak:.0f}% of the scalar peak and {100 * gflops / vector_peak:.1f}% of the vector peak.")
     w("- what limits it: the pair loop is scalar (GCC does not vectorise the gather over a")
-    w("  variable-length neighbour range), and each pair needs 3 divisions and 1 square root: the")
-    w("  divider retires one double division or square root every ~4-6 cycles, so ~16-24 of the")
-    w("  cycles per pair above are the divider's alone. The data-dependent branches (Monaghan AV,")
-    w("  the cubic spline's two pieces) are selects now (valgrind's branch simulation: 465 k -> 170 k")
-    w("  mispredicted branches per drop step), and the cell scan's rejected candidates are paid once")
-    w("  a step by the neighbour-list build instead of in both sweeps.")
+    w("  variable-length neighbour range). On one core it issues ~2 scalar floating-point operations a")
+    w("  cycle, the scalar limit of the two FP ports, and its 2-3 divisions and 1 square root a pair")
+    w("  (one every ~4-6 cycles on the divider) take most of the ~23 cycles as well: it is bound by")
+    w("  scalar arithmetic throughput, not by memory (under 1 GB/s) or latency. Further speed needs")
+    w("  SIMD across pairs (8 pairs per AVX-512 instruction), not better locality. Branches are")
+    w("  selects now (valgrind branch simulation on the drop: 469 k -> 179 k mispredicted branches")
+    w("  per step), and the cell scan's rejected candidates are paid once a step in the neighbour-list")
+    w("  build (AVX-512 gather and compress) instead of in both sweeps.")
 w("")
 w("## Whole runs: bench/run_time.sh")
 w("")

@@ -72,7 +72,8 @@ void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& 
                const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2) {
   const Eigen::Index n = s.nFluid;
   // Static: neighbour counts are nearly uniform, and contiguous chunks keep each thread's
-  // writes in its own cache lines (measured against dynamic: bench/results/performance.md).
+  // writes in its own cache lines. Dynamic(64) measured within 5% (bench/results/performance.md;
+  // slightly ahead on the oversubscribed shared machine, where it works around a descheduled thread).
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i)
     hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i);
