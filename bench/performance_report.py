@@ -262,6 +262,25 @@ for dim in ("2d", "3d"):
             s = sum(p["seconds"] for p in parts)
             w(f"| {dim} | {n:.0e} | {1e3 * s:.3g} | {1e3 * fused['seconds']:.3g} | {100 * (1 - fused['seconds'] / s):.0f}% |")
 w("")
+w("Work split between the threads: wall-clock speedup 1 -> 2 threads beside the ratio of the")
+w("1-thread run's CPU time to the 2-thread run's main-thread CPU time. A CPU ratio of 2 means the")
+w("main thread did half the work at its 1-thread speed per item (no slowdown from sharing caches or")
+w("memory bandwidth; the other thread's half is not seen by this timer, but the static split gives")
+w("it the same amount). A wall speedup far below it is time spent waiting for a core that the")
+w("machine's other processes held (load average above): it does not measure the code.")
+w("")
+w("| benchmark | N | wall speedup | CPU-time ratio |")
+w("|---|---|---|---|")
+for f, dim in (("BM_NeighbourListBuild", "2d"), ("BM_VelocityGradient", "2d"), ("BM_Hydro", "2d"), ("BM_Hydro", "3d"), ("BM_CellListBuild", "2d")):
+    for n in (100000, 1000000):
+        a, b = get(passes, f, dim, n, 1), get(passes, f, dim, n, 2)
+        if a and b:
+            w(f"| {f} {dim} | {n:.0e} | {a['seconds'] / b['seconds']:.2f} | {a['cpu_seconds'] / b['cpu_seconds']:.2f} |")
+for n in (10000, 100000, 1000000):
+    a, b = dam[(n, 1)], dam[(n, 2)]
+    if a and b:
+        w(f"| BM_Step dam break 2D | {n:.0e} | {a['seconds'] / b['seconds']:.2f} | {a['cpu_seconds'] / b['cpu_seconds']:.2f} |")
+w("")
 w("Threading: every force loop is a gather (particle i sums over its neighbours and writes only")
 w("row i), so there are no atomics and no reductions across threads; `schedule(static)` hands")
 w("each thread one contiguous block of particles, so two threads write the same cache line only")
