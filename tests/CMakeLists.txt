@@ -19,3 +19,19 @@ add_subdirectory(validation)
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh
          $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES LABELS validation TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# ParaView renders of a small drop run (scripts/setup.sh installs ParaView and unpacks
+# python3-paraview; scripts/pvbatch renders offscreen under Xvfb). About 5 s each.
+set(SPH_PARAVIEW_RUN ${CMAKE_CURRENT_BINARY_DIR}/paraview/run)
+add_test(NAME paraview_small_run
+         COMMAND sph run ${PROJECT_SOURCE_DIR}/cases/drop_impact.toml --set numerics.spacing=0.001
+                 --set time.end=0.06 --out ${SPH_PARAVIEW_RUN} --force --quiet)
+set_tests_properties(paraview_small_run PROPERTIES FIXTURES_SETUP paraview_run LABELS paraview
+                     ENVIRONMENT OMP_WAIT_POLICY=passive TIMEOUT 120)
+foreach(mode IN ITEMS frame blank refuse)
+  add_test(NAME paraview_render_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/render.sh ${mode} ${PROJECT_SOURCE_DIR}
+                   ${SPH_PARAVIEW_RUN} ${CMAKE_CURRENT_BINARY_DIR}/paraview/${mode})
+  set_tests_properties(paraview_render_${mode} PROPERTIES FIXTURES_REQUIRED paraview_run LABELS paraview
+                       TIMEOUT 180)
+endforeach()
