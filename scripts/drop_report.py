@@ -6,13 +6,15 @@ usage: /usr/bin/python3 scripts/drop_report.py RUN_DIR [RUN_DIR ...] [--png FILE
 Prints a Markdown table of W/D at T = 1, 1.5, 2, 3, 4, 5, 6 for each run beside the reference
 (finest column of cases/reference/drop_width_2d_newtonian_vof.csv), the relative error at each T,
 and the RMS relative error over T in [1, 6] (on the reference's 0.05 grid, run interpolated).
-With --png, also plots W/D against T for every run and the reference.
+With --png, also plots W/D against T for every run and the reference. Without --label, each
+run is labelled with its spacing from its case.toml (the folder name if there is none).
 """
 import argparse
 import csv
 import math
 import os
 import sys
+import tomllib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE = os.path.join(HERE, "..", "cases", "reference", "drop_width_2d_newtonian_vof.csv")
@@ -42,6 +44,14 @@ def read_run(run_dir):
     if not T:
         sys.exit(f"drop_report: {path} has no rows")
     return T, W
+
+
+def default_label(run_dir):
+    try:
+        with open(os.path.join(run_dir, "case.toml"), "rb") as f:
+            return f"dx={1e3 * float(tomllib.load(f)['numerics']['spacing']):g}mm"
+    except (OSError, KeyError, ValueError, tomllib.TOMLDecodeError):
+        return os.path.basename(os.path.normpath(run_dir))
 
 
 def interp(ts, ws, t):
@@ -76,7 +86,9 @@ def main():
     ap.add_argument("--label", nargs="*", default=None)
     ap.add_argument("--png", default=None)
     args = ap.parse_args()
-    labels = args.label if args.label else [os.path.basename(os.path.normpath(r)) for r in args.runs]
+    labels = args.label if args.label else [default_label(r) for r in args.runs]
+    if len(labels) != len(args.runs):
+        sys.exit(f"drop_report: {len(args.runs)} runs but {len(labels)} labels")
     ref = read_reference()
     runs = [read_run(r) for r in args.runs]
 

@@ -4,8 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# paraview, xvfb, xauth: the figures and their tests (scripts/figures, tests/paraview/).
 packages=(g++ make cmake libeigen3-dev libvtk9-dev libgtest-dev libbenchmark-dev
-          libtomlplusplus-dev libcli11-dev libfmt-dev python3-vtk9 python3-matplotlib)
+          libtomlplusplus-dev libcli11-dev libfmt-dev python3-vtk9 python3-matplotlib
+          paraview xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,9 +18,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get -o DPkg::Lock::Timeout=600 update -qq
-  # libvtk9-dev without recommends: its dependencies' recommends add ~150 MB and nothing we use.
+  # No recommends: libvtk9-dev's dependencies' recommends add ~150 MB and nothing we use, and
+  # paraview's would pull python3-paraview, which Conflicts: python3-vtk9 (and so libvtk9-dev).
   $sudo apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# ParaView's Python side, unpacked beside VTK rather than installed (see the script).
+bash scripts/setup_figures.sh > /dev/null
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
 cmake --build build -j"$(nproc)"

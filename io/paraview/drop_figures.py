@@ -20,10 +20,15 @@ import os
 import sys
 import tomllib
 
+import numpy
+from paraview import servermanager
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
 import paraview.simple
 from paraview.simple import (CreateView, ColorBy, ForceTime, GetColorTransferFunction, GetScalarBar,
                              PVDReader, Render, SaveScreenshot, SaveState, Show, Text, Threshold,
-                             Transform, a3DText, Calculator, CreateLayout, AssignViewToLayout)
+                             Transform, a3DText, Calculator, CreateLayout, AssignViewToLayout,
+                             GetActiveViewOrCreate)
 
 FIGURES = {
     # name: (array, component, title, unit, preset, symmetric)
@@ -42,13 +47,19 @@ def parse_args(argv):
                     help="run folder holding case.toml and <name>.pvd (default: $SPH_RUN_DIR)")
     ap.add_argument("--times", default="1.5,2,3,4,6", help="T of the panels, comma separated")
     ap.add_argument("--figures", default=",".join(FIGURES), help="which of " + ", ".join(FIGURES))
-    ap.add_argument("--width", type=int, default=1800, help="PNG width in pixels")
+    ap.add_argument("--width", type=int, default=1200, help="PNG width in pixels")
     ap.add_argument("--height", type=int, default=0, help="PNG height in pixels (0: from the layout)")
     ap.add_argument("--columns", type=int, default=3, help="panels per row")
+    ap.add_argument("--clip-percent", type=float, default=1.0,
+                    help="colour range from this percentile to 100 minus it, over all panels' fluid")
+    ap.add_argument("--radius", type=float, default=0.7,
+                    help="disc radius over dx (0.5: discs touch on the lattice; a little more hides "
+                         "the gaps between disordered particles)")
     ap.add_argument("--points", action="store_true",
                     help="draw particles as Points instead of Point Gaussian discs")
     ap.add_argument("--out", default=None, help="folder for the PNGs and state (default: RUN_DIR)")
     ap.add_argument("--no-files", action="store_true", help="build the views only (what the GUI does)")
+    ap.add_argument("--gui", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--fluid-kind", type=int, default=KIND_FLUID,
                     help="kind code drawn as fluid (tests use a missing one to prove the blank check)")
     ap.add_argument("--allow-empty", action="store_true",
@@ -133,19 +144,24 @@ class Panel:
         self.walls_placed.Transform.Translate = [shift[0], shift[1], 0.0]
 
 
-def fluid_range(panels, array, component):
-    lo, hi = math.inf, -math.inf
+def fluid_range(panels, array, component, clip_percent):
+    """The colour range shared by a figure's panels: the clip_percent and 100 - clip_percent
+    percentiles of the array over the fluid particles of all panels together, so that a few
+    particles at the impact's pressure peak do not squeeze every other panel into one colour
+    (they take the end colours)."""
+    values = []
     for p in panels:
         if count_points(p.fluid) == 0:
             continue  # only with --allow-empty
-        info = p.fluid.PointData[array]
-        if info is None:
+        if p.fluid.PointData[array] is None:
             fail(f"the frames have no point array '{array}'")
-        r = info.GetRange(component)
-        lo, hi = min(lo, r[0]), max(hi, r[1])
-    if not lo <= hi:
-        lo, hi = 0.0, 1.0  # only with --allow-empty: nothing to scale
-    return lo, hi
+        data = vtk_to_numpy(servermanager.Fetch(p.fluid).GetPointData().GetArray(array))
+        values.append(data[:, component] if data.ndim == 2 else data)
+    if not values:
+        return 0.0, 1.0  # only with --allow-empty: nothing to scale
+    pooled = numpy.concatenate(values)
+    lo, hi = numpy.percentile(pooled, [clip_percent, 100.0 - clip_percent])
+    return float(lo), float(hi)
 
 
 def build_views(args):
@@ -195,10 +211,15 @@ def build_views(args):
     width_px = args.width
     height_px = args.height or int(round(width_px * (y1 - y0) / (x1 - x0)))
 
+    def font_px(at_1200):
+        return max(8, round(at_1200 * width_px / 1200))
+
     views = {}
     for fig in figures:
         array, comp, title, unit, preset, symmetric = FIGURES[fig]
-        view = CreateView("RenderView")
+        # In the GUI, the figure goes into the active view: there, changing layouts from a script
+        # run at start-up (paraview --script) can hang ParaView 5.11 (seen under Xvfb).
+        view = GetActiveViewOrCreate("RenderView") if args.gui else CreateView("RenderView")
         view.ViewSize = [width_px, height_px]
         if hasattr(view, "UseColorPaletteForBackground"):
             view.UseColorPaletteForBackground = 0
@@ -217,14 +238,14 @@ def build_views(args):
             else:
                 d.SetRepresentationType("Point Gaussian")
                 d.ShaderPreset = "Plain circle"
-                d.GaussianRadius = 0.5 * spacing  # discs that just touch: a continuous field
+                d.GaussianRadius = args.radius * spacing
             ColorBy(d, ("POINTS", array, "X") if comp == 0 else ("POINTS", array))
             d.LookupTable = lut
             d.SetScalarBarVisibility(view, False)
             w = Show(p.walls_placed, view)
             w.SetRepresentationType("Point Gaussian")
             w.ShaderPreset = "Plain circle"
-            w.GaussianRadius = 0.5 * spacing
+            w.GaussianRadius = args.radius * spacing
             w.ColorArrayName = ["POINTS", ""]
             w.AmbientColor = WALL_GREY
             w.DiffuseColor = WALL_GREY
@@ -244,7 +265,7 @@ def build_views(args):
         if comp >= 0:
             lut.VectorMode = "Component"
             lut.VectorComponent = comp
-        lo, hi = fluid_range(panels, array, max(comp, 0))
+        lo, hi = fluid_range(panels, array, max(comp, 0), args.clip_percent)
         if symmetric:
             m = max(abs(lo), abs(hi)) or 1.0
             lo, hi = -m, m
@@ -265,20 +286,25 @@ def build_views(args):
         bar.Position = [0.3, 0.03 if rows > 1 else 0.06]
         bar.TitleColor = [0.0, 0.0, 0.0]
         bar.LabelColor = [0.0, 0.0, 0.0]
-        bar.TitleFontSize = 20
-        bar.LabelFontSize = 18
-        bar.ScalarBarThickness = 20
-        bar.RangeLabelFormat = "%-#.3g"
+        bar.TitleFontSize = font_px(16)
+        bar.LabelFontSize = font_px(15)
+        bar.ScalarBarThickness = font_px(16)
+        bar.RangeLabelFormat = "%.3g"
         bar.Visibility = 1
 
-        heading = Text(Text=f"{name}: {title}, dx = {1e3 * spacing:g} mm, walls grey")
+        clipped = (f", clipped to the {args.clip_percent:g}-{100 - args.clip_percent:g} percentile of "
+                   "their particles" if args.clip_percent > 0 else "")
+        heading = Text(Text=f"{name}: {title}, dx = {1e3 * spacing:g} mm (walls grey)\n"
+                            f"one colour scale for all panels{clipped}")
         h = Show(heading, view)
         h.WindowLocation = "Upper Center"
         h.Color = [0.0, 0.0, 0.0]
-        h.FontSize = 20
+        h.FontSize = font_px(16)
+        h.Justification = "Center"
 
-        layout = CreateLayout(fig)
-        AssignViewToLayout(view=view, layout=layout, hint=0)
+        if not args.gui:
+            layout = CreateLayout(fig)  # one tab per figure when the state is loaded in the GUI
+            AssignViewToLayout(view=view, layout=layout, hint=0)
         views[fig] = view
 
     chosen = ", ".join(f"T = {p.T:.3f} (t = {p.time_s:.6g} s, {count_points(p.fluid)} fluid)" for p in panels)
@@ -308,6 +334,9 @@ def main(argv):
 
 
 # pvbatch passes the script's arguments in sys.argv; the GUI (paraview --script, Python Shell >
-# Run Script) passes none: then the run folder comes from $SPH_RUN_DIR and nothing is written.
-_gui = len(sys.argv) <= 1 or not sys.argv[0]
-main(["--no-files"] if _gui else sys.argv[1:])
+# Run Script) passes none: then the run folder comes from $SPH_RUN_DIR, the figure from
+# $SPH_FIGURE (default velocity_x), it is drawn in the active view and nothing is written.
+if len(sys.argv) <= 1 or not sys.argv[0]:
+    main(["--gui", "--no-files", "--figures", os.environ.get("SPH_FIGURE", "velocity_x")])
+else:
+    main(sys.argv[1:])
