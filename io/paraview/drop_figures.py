@@ -1,18 +1,18 @@
 """The paper's snapshot figures from a run folder, in ParaView: the fluid particles coloured by
 horizontal velocity (Fig. 2) and by pressure (Fig. 3) at several T, walls in grey.
 
-Batch (what scripts/figures runs; pvbatch under xvfb-run, see README "Figures"):
-    pvbatch --force-offscreen-rendering io/paraview/drop_figures.py RUN_DIR [options]
+Batch (what scripts/figures runs; scripts/pvbatch = pvbatch offscreen under Xvfb, README "Figures"):
+    scripts/pvbatch io/paraview/drop_figures.py RUN_DIR [options]
   writes RUN_DIR/velocity_x.png, RUN_DIR/pressure.png and RUN_DIR/drop_figures.pvsm (a ParaView
-  state of the same two views: File > Load State in the GUI).
-GUI: SPH_RUN_DIR=RUN_DIR paraview --script=io/paraview/drop_figures.py
-  (or View > Python Shell > Run Script with SPH_RUN_DIR set) builds the same two views, one
-  layout tab per figure, without writing files.
+  state of the same two views, one layout tab each: File > Load State in the GUI).
+GUI: SPH_RUN_DIR=RUN_DIR [SPH_FIGURE=pressure] paraview --script=io/paraview/drop_figures.py
+  (or View > Python Shell > Run Script with SPH_RUN_DIR set) draws one figure (default
+  velocity_x) into the active view and writes nothing.
 
 T = t / case.reference_time (t from the release, as in timeseries.csv and the reference data);
 each panel shows the frame nearest to the requested T and is labelled with that frame's own T.
-One colour scale per figure, shared by its panels: horizontal velocity symmetric about zero,
-pressure over the fluid's full range in the shown frames.
+One colour scale per figure, shared by its panels: the 1st to 99th percentile (--clip-percent)
+over the fluid particles of all panels, symmetric about zero for the horizontal velocity.
 """
 import argparse
 import math
@@ -173,9 +173,8 @@ def build_views(args):
             fail(f"--figures: unknown figure '{f}' (known: {', '.join(FIGURES)})")
 
     reader = PVDReader(FileName=os.path.abspath(pvd))
-    frame_times = list(reader.TimestepValues) if reader.TimestepValues else []
-    if isinstance(reader.TimestepValues, float):
-        frame_times = [reader.TimestepValues]
+    steps = reader.TimestepValues  # a bare number when the series holds one frame
+    frame_times = [float(steps)] if isinstance(steps, (int, float)) else list(steps or [])
     times = nearest_frames(frame_times, wanted_T, t_ref)
     panels = [Panel(reader, t, t / t_ref, args.fluid_kind, args.allow_empty) for t in times]
 
