@@ -19,6 +19,7 @@ import math
 import os
 import sys
 import tomllib
+import xml.etree.ElementTree
 
 import numpy
 from paraview import servermanager
@@ -105,6 +106,22 @@ def nearest_frames(frame_times_s, wanted_T, t_ref):
     return picked
 
 
+def frame_files(pvd):
+    """{time (s): frame file} from the .pvd, only to name a frame in error messages."""
+    try:
+        root = xml.etree.ElementTree.parse(pvd).getroot()
+    except (OSError, xml.etree.ElementTree.ParseError) as e:
+        fail(f"{pvd}: {e}")
+    return {float(d.get("timestep")): os.path.join(os.path.dirname(pvd), d.get("file"))
+            for d in root.iter("DataSet")}
+
+
+def nearest_file(files, time_s):
+    if not files:
+        return "the frame"
+    return files[min(files, key=lambda t: abs(t - time_s))]
+
+
 def bounds_of(proxy):
     return proxy.GetDataInformation().GetBounds()
 
@@ -116,9 +133,12 @@ def count_points(proxy):
 class Panel:
     """One frame: its fluid and (clipped) wall particles, shifted to a grid cell of the figure."""
 
-    def __init__(self, reader, time_s, T, fluid_kind, allow_empty):
+    def __init__(self, reader, time_s, T, file_name, fluid_kind, allow_empty):
         self.time_s, self.T = time_s, T
         frame = ForceTime(Input=reader, ForcedTime=time_s, IgnorePipelineTime=1)
+        frame.UpdatePipeline()
+        if count_points(frame) == 0:
+            fail(f"{file_name} (t = {time_s:.6g} s) read back no particles: unreadable or empty")
         self.fluid = Threshold(Input=frame, Scalars=["POINTS", "kind"], ThresholdMethod="Between",
                                LowerThreshold=fluid_kind, UpperThreshold=fluid_kind)
         self.fluid.UpdatePipeline()
@@ -176,7 +196,9 @@ def build_views(args):
     steps = reader.TimestepValues  # a bare number when the series holds one frame
     frame_times = [float(steps)] if isinstance(steps, (int, float)) else list(steps or [])
     times = nearest_frames(frame_times, wanted_T, t_ref)
-    panels = [Panel(reader, t, t / t_ref, args.fluid_kind, args.allow_empty) for t in times]
+    files = frame_files(pvd)
+    panels = [Panel(reader, t, t / t_ref, nearest_file(files, t), args.fluid_kind, args.allow_empty)
+              for t in times]
 
     # Grid cell: wide enough for the widest drop, tall enough for the tallest, plus a margin.
     boxes = [p.fluid_box() for p in panels]
