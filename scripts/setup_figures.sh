@@ -2,13 +2,16 @@
 # Installs what the figures need, only the missing pieces (safe to run again): ParaView 5.11,
 # Xvfb and xauth, matplotlib; then unpacks Debian's python3-paraview (same version as paraview)
 # into a cache folder instead of installing it, because it Conflicts: python3-vtk9 and apt would
-# remove libvtk9-dev, which the engine builds against (shared/docs/ecosystem.md, section 3).
-# Prints, on stdout, the folder to put on PYTHONPATH for pvbatch; everything else goes to stderr.
-#   SPH_PARAVIEW_PYTHON=DIR  where to unpack (default ${XDG_CACHE_HOME:-~/.cache}/sph/python3-paraview_VERSION)
+# remove libvtk9-dev, which the engine builds against (shared/docs/ecosystem.md, section 3); and
+# builds there lib/expat_no_reparse_deferral.so (io/paraview/expat_no_reparse_deferral.cpp), without
+# which ParaView 5.11 cannot read the frames on an up-to-date Debian 12.
+# Prints, on stdout, that cache folder (scripts/pvbatch and scripts/paraview use it); everything
+# else goes to stderr.
+#   SPH_PARAVIEW_CACHE=DIR  where (default ${XDG_CACHE_HOME:-~/.cache}/sph/paraview_VERSION)
 set -euo pipefail
 exec 3>&1 1>&2
 
-packages=(paraview xvfb xauth python3-matplotlib)
+packages=(paraview xvfb xauth python3-matplotlib g++)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -24,7 +27,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 version=$(dpkg-query -W -f='${Version}' paraview)
-dest=${SPH_PARAVIEW_PYTHON:-${XDG_CACHE_HOME:-$HOME/.cache}/sph/python3-paraview_${version}}
+dest=${SPH_PARAVIEW_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/sph/paraview_${version}}
 if [ ! -f "$dest/.unpacked" ]; then
   echo "setup_figures: unpacking python3-paraview $version into $dest"
   tmp=$(mktemp -d)
@@ -42,4 +45,11 @@ if [ ! -f "$dest/.unpacked" ]; then
 fi
 [ -d "$dest/usr/lib/python3/dist-packages/paraview" ] || {
   echo "setup_figures: $dest has no usr/lib/python3/dist-packages/paraview; delete it and run again"; exit 1; }
-echo "$dest/usr/lib/python3/dist-packages" >&3
+shim_src="$(cd "$(dirname "$0")/.." && pwd)/io/paraview/expat_no_reparse_deferral.cpp"
+shim="$dest/lib/expat_no_reparse_deferral.so"
+if [ ! -f "$shim" ] || [ "$shim_src" -nt "$shim" ]; then
+  mkdir -p "$dest/lib"
+  c++ -shared -fPIC -O2 -o "$shim.tmp" "$shim_src" -ldl
+  mv "$shim.tmp" "$shim"
+fi
+echo "$dest" >&3

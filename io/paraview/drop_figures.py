@@ -130,6 +130,22 @@ def count_points(proxy):
     return proxy.GetDataInformation().GetNumberOfPoints()
 
 
+def between(source, array, lo, hi):
+    """Points whose `array` lies in [lo, hi]. The bounds are set after the filter exists: given
+    as keywords, ParaView resets them to the array's range once the input has been updated."""
+    f = Threshold(Input=source)
+    f.Scalars = ["POINTS", array]
+    f.ThresholdMethod = "Between"
+    f.LowerThreshold = lo
+    f.UpperThreshold = hi
+    f.UpdatePipeline()
+    return f
+
+
+def kind_range(frame, lo, hi):
+    return between(frame, "kind", lo, hi)
+
+
 class Panel:
     """One frame: its fluid and (clipped) wall particles, shifted to a grid cell of the figure."""
 
@@ -139,13 +155,11 @@ class Panel:
         frame.UpdatePipeline()
         if count_points(frame) == 0:
             fail(f"{file_name} (t = {time_s:.6g} s) read back no particles: unreadable or empty")
-        self.fluid = Threshold(Input=frame, Scalars=["POINTS", "kind"], ThresholdMethod="Between",
-                               LowerThreshold=fluid_kind, UpperThreshold=fluid_kind)
+        self.fluid = kind_range(frame, fluid_kind, fluid_kind)
         self.fluid.UpdatePipeline()
         if count_points(self.fluid) == 0 and not allow_empty:
             fail(f"the frame at t = {time_s:.6g} s (T = {T:.3g}) has no particles of kind {fluid_kind}")
-        self.walls = Threshold(Input=frame, Scalars=["POINTS", "kind"], ThresholdMethod="Between",
-                               LowerThreshold=KIND_WALL, UpperThreshold=KIND_DUMMY)
+        self.walls = kind_range(frame, KIND_WALL, KIND_DUMMY)
         self.walls.UpdatePipeline()
         self.frame = frame
 
@@ -156,8 +170,7 @@ class Panel:
     def place(self, centre_x, shift, half_width):
         """Shift the panel by `shift` (m); walls only within half_width of the drop's centre."""
         x = Calculator(Input=self.walls, ResultArrayName="x_m", Function="coordsX")
-        near = Threshold(Input=x, Scalars=["POINTS", "x_m"], ThresholdMethod="Between",
-                         LowerThreshold=centre_x - half_width, UpperThreshold=centre_x + half_width)
+        near = between(x, "x_m", centre_x - half_width, centre_x + half_width)
         self.fluid_placed = Transform(Input=self.fluid)
         self.fluid_placed.Transform.Translate = [shift[0], shift[1], 0.0]
         self.walls_placed = Transform(Input=near)

@@ -3,7 +3,7 @@
 # and checks the PNGs with check_png.py.
 # usage: render.sh MODE SOURCE_DIR RUN_DIR OUT_DIR
 #   frame   both figures at T = 3: each PNG 640x400 with at least 5% coloured pixels (the 1 mm drop
-#           fills about 15%; the scalar bar alone, 1.9%)
+#           gives 20%; the scalar bar alone, 0.9%)
 #   blank   the same with no fluid drawn (--fluid-kind 9 --allow-empty): the check must call it blank
 #   refuse  no fluid without --allow-empty: drop_figures.py must stop with exit 2 and say why
 set -uo pipefail
