@@ -49,7 +49,8 @@ shim_src="$(cd "$(dirname "$0")/.." && pwd)/io/paraview/expat_no_reparse_deferra
 shim="$dest/lib/expat_no_reparse_deferral.so"
 if [ ! -f "$shim" ] || [ "$shim_src" -nt "$shim" ]; then
   mkdir -p "$dest/lib"
-  c++ -shared -fPIC -O2 -o "$shim.tmp" "$shim_src" -ldl
-  mv "$shim.tmp" "$shim"
+  # A private temporary name: parallel tests may rebuild it at the same moment (mv is atomic).
+  c++ -shared -fPIC -O2 -o "$shim.tmp.$$" "$shim_src" -ldl
+  mv "$shim.tmp.$$" "$shim"
 fi
 echo "$dest" >&3
