@@ -10,4 +10,4 @@ add_library(sph_engine STATIC
   diagnostics.cpp
 )
 target_include_directories(sph_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_engine PUBLIC sph_kernels Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(sph_engine PUBLIC sph_kernels Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE fmt::fmt)

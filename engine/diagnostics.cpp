@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 namespace sph {
 
 template <int D>
@@ -40,32 +42,212 @@ FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
   st.height_m = zmax - zmin + dx;
   for (Eigen::Index w = s.wallBegin(); w < s.wallEnd(); ++w)
     st.maxWallPressure_Pa = std::max(st.maxWallPressure_Pa, s.p[w]);
+  const double rho0 = settings.physics.density_kgm3;
+  st.maxDensityDeviation = std::max(std::abs(st.maxDensity / rho0 - 1.0), std::abs(st.minDensity / rho0 - 1.0));
+  st.insideWalls = static_cast<std::int64_t>(particlesInsideWalls(s, settings).size());
   return st;
 }
 
-template <int D>
-std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, double rho0, double maxDensityRatio) {
-  HealthProblem problem;
-  for (Eigen::Index i = 0; i < s.nFluid && problem.ids.size() < 10; ++i) {
-    bool finite = std::isfinite(s.rho[i]) && std::isfinite(s.p[i]);
-    for (int d = 0; d < D; ++d) finite = finite && std::isfinite(s.x[d][i]) && std::isfinite(s.v[d][i]);
-    if (!finite) {
-      if (problem.reason.empty()) problem.reason = "non-finite position, velocity, density or pressure";
-      problem.ids.push_back(s.id[static_cast<std::size_t>(i)]);
-    } else if (std::abs(s.rho[i] / rho0 - 1.0) > maxDensityRatio) {
-      if (problem.reason.empty())
-        problem.reason = "density " + std::to_string(s.rho[i]) + " kg/m^3 is more than " +
-                         std::to_string(static_cast<int>(maxDensityRatio * 100)) + "% from rho0";
-      problem.ids.push_back(s.id[static_cast<std::size_t>(i)]);
+namespace {
+
+double dot3(const Vec3& a, const Vec3& b, int dim) {
+  double r = 0.0;
+  for (int d = 0; d < dim; ++d) r += a[d] * b[d];
+  return r;
+}
+
+/// Is point p (first D components used) behind wall w's surface, within its extent?
+bool behindWall(const WallSpec& w, const Vec3& p, int dim) {
+  switch (w.shape) {
+    case WallSpec::Shape::Segment: {
+      Vec3 rel{}, edge{};
+      for (int d = 0; d < dim; ++d) { rel[d] = p[d] - w.from[d]; edge[d] = w.to[d] - w.from[d]; }
+      const double t = dot3(rel, edge, dim) / dot3(edge, edge, dim);
+      return dot3(rel, w.normal, dim) < 0.0 && t >= 0.0 && t <= 1.0;
+    }
+    case WallSpec::Shape::Rectangle: {
+      Vec3 rel{};
+      for (int d = 0; d < dim; ++d) rel[d] = p[d] - w.origin[d];
+      const double u = dot3(rel, w.edgeU, dim) / dot3(w.edgeU, w.edgeU, dim);
+      const double v = dot3(rel, w.edgeV, dim) / dot3(w.edgeV, w.edgeV, dim);
+      return dot3(rel, w.normal, dim) < 0.0 && u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0;
+    }
+    case WallSpec::Shape::Box: {
+      for (int a = 0; a < dim; ++a) {
+        bool withinOthers = true;
+        for (int b = 0; b < dim; ++b)
+          if (b != a && !(p[b] >= w.min[b] && p[b] <= w.max[b])) withinOthers = false;
+        if (!withinOthers) continue;
+        const bool minClosed = !(w.openFaces & (1u << (2 * a)));
+        const bool maxClosed = !(w.openFaces & (1u << (2 * a + 1)));
+        if ((minClosed && p[a] < w.min[a]) || (maxClosed && p[a] > w.max[a])) return true;
+      }
+      return false;
     }
   }
-  if (problem.ids.empty()) return std::nullopt;
-  return problem;
+  return false;
+}
+
+template <int D>
+std::string idList(const ParticleStore<D>& s, const std::vector<Eigen::Index>& indices) {
+  std::string list;
+  for (std::size_t k = 0; k < indices.size() && k < 10; ++k)
+    list += fmt::format("{}{}", k ? ", " : "", s.id[static_cast<std::size_t>(indices[k])]);
+  if (indices.size() > 10) list += fmt::format(", ... ({} in all)", indices.size());
+  return list;
+}
+
+template <int D>
+std::string where(const ParticleStore<D>& s, Eigen::Index i) {
+  std::string pos = "(";
+  for (int d = 0; d < D; ++d) pos += fmt::format("{}{:.4g}", d ? ", " : "", s.x[d][i]);
+  return pos + ") m";
+}
+
+}  // namespace
+
+template <int D>
+std::vector<Eigen::Index> particlesInsideWalls(const ParticleStore<D>& s, const Settings& settings) {
+  std::vector<Eigen::Index> out;
+  if (settings.walls.empty()) return out;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
+    Vec3 p{};
+    for (int d = 0; d < D; ++d) p[d] = s.x[d][i];
+    for (const WallSpec& w : settings.walls)
+      if (behindWall(w, p, D)) {
+        out.push_back(i);
+        break;
+      }
+  }
+  return out;
+}
+
+template <int D>
+double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells) {
+  double best = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < s.nFluid; ++i)
+    cells.forEachNeighbor(s, i, [&](Eigen::Index, const std::array<double, D>&, double r) { best = std::min(best, r); });
+  return best;
+}
+
+template <int D>
+std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,
+                                         double firstStep_s) {
+  HealthProblem pb;
+  const Eigen::Index n = s.nFluid;
+  auto report = [&](HealthFailure f, std::vector<Eigen::Index> indices, std::string what) {
+    pb.failure = f;
+    pb.indices = std::move(indices);
+    for (Eigen::Index i : pb.indices) pb.ids.push_back(s.id[static_cast<std::size_t>(i)]);
+    pb.what = std::move(what);
+    return std::optional<HealthProblem>(std::move(pb));
+  };
+
+  std::vector<Eigen::Index> bad;
+  std::string field;
+  auto scan = [&](const Eigen::ArrayXd& a, const char* name) {
+    if (a.size() < n) return;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!std::isfinite(a[i])) {
+        if (field.empty()) field = name;
+        bad.push_back(i);
+      }
+  };
+  for (int d = 0; d < D; ++d) { scan(s.x[d], "position"); scan(s.v[d], "velocity"); }
+  for (int d = 0; d < D; ++d) { scan(s.vPred[d], "predicted velocity"); scan(s.dvdt[d], "acceleration"); }
+  scan(s.rho, "density"); scan(s.rhoPred, "predicted density"); scan(s.drhodt, "density rate");
+  scan(s.p, "pressure");
+  if (s.isActive(Field::Energy)) scan(s.e, "energy");
+  if (s.isActive(Field::Stress)) for (const auto& a : s.tau) scan(a, "stress");
+  if (!bad.empty()) {
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    return report(HealthFailure::NonFinite, bad,
+                  fmt::format("{} fluid particle(s) hold non-finite values (NaN or Inf), first in the {} field "
+                              "(ids {})", bad.size(), field, idList(s, bad)));
+  }
+
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d)
+      if (s.x[d][i] < settings.domain.min[d] || s.x[d][i] > settings.domain.max[d]) {
+        bad.push_back(i);
+        break;
+      }
+  if (!bad.empty())
+    return report(HealthFailure::OutsideDomain, bad,
+                  fmt::format("{} fluid particle(s) are outside the domain box, the first at {} (ids {})",
+                              bad.size(), where(s, bad[0]), idList(s, bad)));
+
+  bad = particlesInsideWalls(s, settings);
+  if (!bad.empty())
+    return report(HealthFailure::InsideWall, bad,
+                  fmt::format("{} fluid particle(s) went through a wall surface, the first at {} (ids {})",
+                              bad.size(), where(s, bad[0]), idList(s, bad)));
+
+  const double rho0 = settings.physics.density_kgm3, limit = settings.health.maxDensityDeviation;
+  Eigen::Index worst = -1;
+  double worstDev = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double dev = std::abs(s.rho[i] / rho0 - 1.0);
+    if (dev > limit) {
+      bad.push_back(i);
+      if (dev > worstDev) { worstDev = dev; worst = i; }
+    }
+  }
+  if (!bad.empty())
+    return report(HealthFailure::DensityDeviation, bad,
+                  fmt::format("{} fluid particle(s) have a density more than {:.3g}% from rho0 = {} kg/m^3 "
+                              "(health.max_density_deviation = {}); the worst, id {}, has {:.6g} kg/m^3 at {} "
+                              "(ids {})", bad.size(), 100 * limit, rho0, limit,
+                              s.id[static_cast<std::size_t>(worst)], s.rho[worst], where(s, worst),
+                              idList(s, bad)));
+
+  if (!settings.time.fixedStep_s && firstStep_s > 0 && dt_s < settings.health.minStepFraction * firstStep_s)
+    return report(HealthFailure::StepCollapse, {},
+                  fmt::format("the automatic time step collapsed to {:.3g} s, below health.min_dt_fraction = "
+                              "{} of the first step {:.3g} s", dt_s, settings.health.minStepFraction, firstStep_s));
+  return std::nullopt;
+}
+
+std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double dt_s,
+                        double maxSpeed_ms) {
+  if (dt_s > 1.0001 * lim.min())
+    return fmt::format("the time step {:.3g} s is above the {} limit {:.3g} s ({}); use time.dt = \"auto\" "
+                       "or a smaller fixed dt", dt_s, lim.binding(), lim.min(), lim.describe());
+  const double c0 = st.physics.soundSpeed_ms;
+  switch (pb.failure) {
+    case HealthFailure::DensityDeviation:
+    case HealthFailure::InsideWall:
+      if (maxSpeed_ms > 0.1 * c0)
+        return fmt::format("the flow is too fast for the sound speed: max speed {:.3g} m/s is {:.0f}% of "
+                           "physics.sound_speed = {} m/s (weakly compressible SPH needs c0 >= 10 x the fastest "
+                           "flow); raise physics.sound_speed", maxSpeed_ms, 100 * maxSpeed_ms / c0, c0);
+      if (pb.failure == HealthFailure::InsideWall)
+        return "the wall pressure did not hold the fluid back: try more dummy layers, a smaller dt_safety or "
+               "artificial viscosity (physics.av_alpha)";
+      return "compression beyond the weakly compressible range: raise physics.sound_speed or add artificial "
+             "viscosity or density diffusion (physics.density_diffusion)";
+    case HealthFailure::StepCollapse:
+      return fmt::format("accelerations grew without bound (force limit now {:.3g} s): the run is going "
+                         "unstable; try artificial viscosity, density diffusion or a smaller dt_safety",
+                         lim.force_s);
+    case HealthFailure::OutsideDomain:
+      return "particles were thrown out (splash or blow-up): enlarge the domain box or set domain.on_exit = "
+             "\"drop\" if that is expected";
+    case HealthFailure::NonFinite:
+    default:
+      return "a force term blew up within the step; try a smaller time.dt_safety, artificial viscosity "
+             "(physics.av_alpha) or density diffusion";
+  }
 }
 
 template FluidStats measureFluid<2>(const ParticleStore<2>&, const Settings&);
 template FluidStats measureFluid<3>(const ParticleStore<3>&, const Settings&);
-template std::optional<HealthProblem> checkHealth<2>(const ParticleStore<2>&, double, double);
-template std::optional<HealthProblem> checkHealth<3>(const ParticleStore<3>&, double, double);
+template std::vector<Eigen::Index> particlesInsideWalls<2>(const ParticleStore<2>&, const Settings&);
+template std::vector<Eigen::Index> particlesInsideWalls<3>(const ParticleStore<3>&, const Settings&);
+template double minPairDistance<2>(const ParticleStore<2>&, const CellList<2>&);
+template double minPairDistance<3>(const ParticleStore<3>&, const CellList<3>&);
+template std::optional<HealthProblem> checkHealth<2>(const ParticleStore<2>&, const Settings&, double, double);
+template std::optional<HealthProblem> checkHealth<3>(const ParticleStore<3>&, const Settings&, double, double);
 
 }  // namespace sph

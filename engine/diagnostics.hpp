@@ -2,12 +2,15 @@
 /// @file diagnostics.hpp
 /// @brief Scalar observables of the fluid (for timeseries.csv) and a cheap health check.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/cell_list.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
+#include "engine/time_step.hpp"
 
 namespace sph {
 
@@ -23,21 +26,48 @@ struct FluidStats {
   double maxSpeed_ms = 0;
   std::array<double, 3> momentum = {0, 0, 0};  ///< sum m v
   std::int64_t fluidParticles = 0;
+  double maxDensityDeviation = 0;   ///< max |rho/rho0 - 1|
+  std::int64_t insideWalls = 0;     ///< fluid particles behind a wall surface (penetration)
+  /// Smallest fluid-to-any pair distance over dx (clumping); NaN unless measured with the cells.
+  double minPairDistanceOverDx = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Serial sums, so the values do not depend on the thread count.
 template <int D>
 FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings);
 
-/// Non-finite values or a density far from rho0 in the fluid: the run has blown up.
+/// Indices of fluid particles behind the surface of a wall (inside its solid side): for a
+/// segment or rectangle, a negative distance along the normal within the wall's extent; for a
+/// box, beyond a closed face within the box's extent along the other axes.
+template <int D>
+std::vector<Eigen::Index> particlesInsideWalls(const ParticleStore<D>& s, const Settings& settings);
+
+/// Smallest distance from a fluid particle to any other particle within the kernel support
+/// (infinity if none), with `cells` built on the current positions.
+template <int D>
+double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells);
+
+/// What the health monitor found wrong, in the order it checks.
+enum class HealthFailure { NonFinite, OutsideDomain, InsideWall, DensityDeviation, StepCollapse };
+
 struct HealthProblem {
-  std::string reason;
-  std::vector<std::int64_t> ids;  ///< the first offending particles (at most 10)
+  HealthFailure failure = HealthFailure::NonFinite;
+  std::string what;                    ///< plain-language: what is wrong and where
+  std::vector<Eigen::Index> indices;   ///< every offending particle (store indices)
+  std::vector<std::int64_t> ids;       ///< their ids
 };
 
-/// @param maxDensityRatio  |rho/rho0 - 1| above this is a blow-up (weakly compressible flow
-///                         stays within a few per cent).
+/// The health monitor's check of the current state: non-finite values in any fluid field,
+/// fluid outside the domain box or inside a wall, density deviation above
+/// settings.health.maxDensityDeviation, and (automatic dt) the step below
+/// settings.health.minStepFraction x firstStep_s. Serial and O(N).
 template <int D>
-std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, double rho0, double maxDensityRatio = 0.5);
+std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,
+                                         double firstStep_s);
+
+/// The likely cause of a failure, from the limits of the state and the step taken, e.g.
+/// "the time step 4e-06 s is above the viscous limit 2.8e-06 s".
+std::string likelyCause(const HealthProblem& problem, const Settings& settings, const StepLimits& limits,
+                        double dt_s, double maxSpeed_ms);
 
 }  // namespace sph

@@ -35,6 +35,7 @@ struct PhysicsSettings {
   Vec3 gravity_ms2 = {0.0, 0.0, 0.0}; ///< body acceleration
   bool clampWallPressure = false;     ///< p_w >= 0 on wall particles
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
+  double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
 };
 
 struct NumericsSettings {
@@ -58,6 +59,14 @@ struct DomainSettings {
   /// Axes that wrap around with period max - min (fluid leaving one face re-enters the other;
   /// neighbours see each other across it). On a periodic axis onExit does not apply.
   std::array<bool, 3> periodic = {false, false, false};
+};
+
+/// The run's health monitor (engine/diagnostics): what counts as a failed run.
+struct HealthSettings {
+  long interval_steps = 20;          ///< steps between checks
+  double maxDensityDeviation = 0.1;  ///< |rho/rho0 - 1| above this fails the run
+  /// dt below this fraction of the first step fails the run (automatic dt only).
+  double minStepFraction = 1e-3;
 };
 
 /// A block of fluid on a square/cubic lattice with spacing dx.
@@ -105,6 +114,7 @@ struct Settings {
   NumericsSettings numerics;
   TimeSettings time;
   DomainSettings domain;
+  HealthSettings health;
   std::vector<FluidBlock> fluids;
   std::vector<WallSpec> walls;
 };

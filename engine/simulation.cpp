@@ -215,6 +215,24 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
 }
 
 template <int D>
+void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
+  for (int f = 0; f < static_cast<int>(Field::Count); ++f) {
+    const Field field = static_cast<Field>(f);
+    if (store.isActive(field) != store_.isActive(field))
+      throw std::invalid_argument("restore: field '" + std::string(kFieldNames[f]) + "' is " +
+                                  (store.isActive(field) ? "present" : "missing") +
+                                  " in the saved state but the case's scheme says otherwise");
+  }
+  if (store.nWall != store_.nWall || store.nDummy != store_.nDummy)
+    throw std::invalid_argument("restore: the saved state has other walls than the case's scene");
+  store_ = std::move(store);
+  time_s_ = time_s;
+  steps_ = steps;
+  ScopedTimer t(times_.cellList);
+  cells_->build(store_);
+}
+
+template <int D>
 std::vector<std::int64_t> Simulation<D>::handleEscapees() {
   ParticleStore<D>& s = store_;
   const DomainSettings& box = settings_.domain;

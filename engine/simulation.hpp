@@ -62,6 +62,8 @@ class Simulation {
   const PassTimes& passTimes() const { return times_; }
   /// The neighbour list (empty unless the scheme has two fluid sweeps, see neighbours_).
   const NeighbourList<D>& neighbours() const { return neighbours_; }
+  /// The neighbour grid as last built (on the current positions, in the store's order).
+  const CellList<D>& cells() const { return *cells_; }
 
   /// Stability limits of the current state.
   StepLimits limits() const { return stepLimits(store_, settings_); }
@@ -72,6 +74,13 @@ class Simulation {
   /// (their ids returned) or, under ExitPolicy::Error, a DomainExitError is thrown after the
   /// step, with the state left as it was when they left.
   std::vector<std::int64_t> advance(double dt);
+
+  /// Continue from a saved state (a checkpoint): the store as it was after step `steps` at
+  /// `time_s`, with its derivatives and predicted fields. Only the cell list is rebuilt, on the
+  /// saved positions in the saved order, which is what the uninterrupted run holds at that point
+  /// (its next cell-order permutation reads it), so the run goes on bit for bit. Throws
+  /// std::invalid_argument if the store's fields do not match this scheme's.
+  void restore(ParticleStore<D> store, double time_s, long steps);
 
  private:
   void computeDerivatives();

@@ -30,7 +30,10 @@ PvdSeries::PvdSeries(std::filesystem::path pvdFile) : pvdFile_(std::move(pvdFile
 
 void PvdSeries::add(double time_s, const std::string& relativeFile) {
   frames_.push_back({time_s, relativeFile});
+  write();
+}
 
+void PvdSeries::write() const {
   std::string xml =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\" "

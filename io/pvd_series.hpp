@@ -15,8 +15,14 @@ class PvdSeries {
   void add(double time_s, const std::string& relativeFile);
   std::size_t size() const { return frames_.size(); }
 
- private:
   struct Frame { double time_s; std::string file; };
+  /// The frames so far (a checkpoint keeps them; a resumed run starts from them).
+  const std::vector<Frame>& frames() const { return frames_; }
+  void restoreFrames(std::vector<Frame> frames) { frames_ = std::move(frames); }
+  /// Rewrite the .pvd from the frames held (add() does this itself).
+  void write() const;
+
+ private:
   std::filesystem::path pvdFile_;
   std::vector<Frame> frames_;
 };

@@ -12,16 +12,17 @@ Timeseries::Timeseries(std::filesystem::path file, double referenceTime_s, doubl
 const char* Timeseries::header() {
   return "time,T,width,width_over_length,height,max_pressure,max_wall_pressure,kinetic_energy,"
          "potential_energy,internal_energy,min_density,max_density,max_speed,momentum_x,momentum_y,"
-         "fluid_particles,dt";
+         "fluid_particles,dt,max_density_deviation,inside_walls,min_pair_distance_over_dx";
 }
 
 void Timeseries::add(double time_s, double dt_s, const FluidStats& s) {
   rows_.push_back(fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
-                              "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g}",
+                              "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{:.6g},{:.6g},{},{:.6g}",
                               time_s, time_s / referenceTime_s_, s.width_m, s.width_m / referenceLength_m_,
                               s.height_m, s.maxPressure_Pa, s.maxWallPressure_Pa, s.kineticEnergy_J,
                               s.potentialEnergy_J, s.internalEnergy_J, s.minDensity, s.maxDensity,
-                              s.maxSpeed_ms, s.momentum[0], s.momentum[1], s.fluidParticles, dt_s));
+                              s.maxSpeed_ms, s.momentum[0], s.momentum[1], s.fluidParticles, dt_s,
+                              s.maxDensityDeviation, s.insideWalls, s.minPairDistanceOverDx));
 }
 
 void Timeseries::write() const {

@@ -18,6 +18,9 @@ class Timeseries {
   void add(double time_s, double dt_s, const FluidStats& stats);
   void write() const;
   std::size_t rows() const { return rows_.size(); }
+  /// The rows so far as CSV lines (a checkpoint keeps them; a resumed run starts from them).
+  const std::vector<std::string>& rowTexts() const { return rows_; }
+  void restoreRows(std::vector<std::string> rows) { rows_ = std::move(rows); }
   static const char* header();
 
  private:

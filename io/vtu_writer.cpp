@@ -85,7 +85,8 @@ struct VtkErrorCollector {
 };
 
 template <int D>
-vtkNew<vtkUnstructuredGrid> buildGrid(const ParticleStore<D>& store, double time_s) {
+vtkNew<vtkUnstructuredGrid> buildGrid(const ParticleStore<D>& store, double time_s,
+                                      const std::vector<std::uint8_t>& healthFlag) {
   const Eigen::Index n = store.size();
   // 32-bit cell storage is enough for one vertex per particle and halves the cell arrays.
   if (n >= std::numeric_limits<std::int32_t>::max())
@@ -126,6 +127,16 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const ParticleStore<D>& store, double time
     kind->SetValue(i, static_cast<unsigned char>(store.kind[static_cast<std::size_t>(i)]));
   pd->AddArray(kind);
 
+  if (!healthFlag.empty()) {
+    if (static_cast<Eigen::Index>(healthFlag.size()) != n)
+      throw std::invalid_argument("writeVtu: health_flag must have one entry per particle");
+    vtkNew<vtkUnsignedCharArray> flag;
+    flag->SetName("health_flag");
+    flag->SetNumberOfTuples(n);
+    std::copy(healthFlag.begin(), healthFlag.end(), flag->GetPointer(0));
+    pd->AddArray(flag);
+  }
+
   // Copied, not viewed: vtkTypeInt64 is long long, std::int64_t is long.
   vtkNew<vtkTypeInt64Array> id;
   id->SetName("id");
@@ -146,12 +157,12 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const ParticleStore<D>& store, double time
 
 template <int D>
 void writeVtu(const ParticleStore<D>& store, const std::filesystem::path& file, double time_s,
-              VtuCompression compression) {
+              VtuCompression compression, const std::vector<std::uint8_t>& healthFlag) {
   assert(store.rho.size() == store.size() && store.p.size() == store.size() &&
          store.m.size() == store.size() &&
          static_cast<Eigen::Index>(store.kind.size()) == store.size() &&
          static_cast<Eigen::Index>(store.id.size()) == store.size());
-  vtkNew<vtkUnstructuredGrid> grid = buildGrid(store, time_s);
+  vtkNew<vtkUnstructuredGrid> grid = buildGrid(store, time_s, healthFlag);
 
   replaceFileAtomically(file, [&](const std::filesystem::path& tmp) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
@@ -187,8 +198,8 @@ void writeVtu(const ParticleStore<D>& store, const std::filesystem::path& file, 
 }
 
 template void writeVtu<2>(const ParticleStore<2>&, const std::filesystem::path&, double,
-                          VtuCompression);
+                          VtuCompression, const std::vector<std::uint8_t>&);
 template void writeVtu<3>(const ParticleStore<3>&, const std::filesystem::path&, double,
-                          VtuCompression);
+                          VtuCompression, const std::vector<std::uint8_t>&);
 
 }  // namespace sph::io

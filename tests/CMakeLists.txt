@@ -35,3 +35,9 @@ foreach(mode IN ITEMS frame blank refuse)
   set_tests_properties(paraview_render_${mode} PROPERTIES FIXTURES_REQUIRED paraview_run LABELS paraview
                        TIMEOUT 180)
 endforeach()
+# Checkpoint/restart and signals through the command line (tests/cli/restart.sh).
+add_executable(compare_checkpoints cli/compare_checkpoints.cpp)
+target_link_libraries(compare_checkpoints PRIVATE sph_io)
+add_test(NAME cli_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh
+         $<TARGET_FILE:sph> $<TARGET_FILE:compare_checkpoints> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_restart PROPERTIES LABELS validation TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -1,4 +1,4 @@
-// sph: command-line front end. `sph run CASE ...` and `sph info CASE ...`.
+// sph: command-line front end. `sph run CASE ...`, `sph resume DIR` and `sph info CASE ...`.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -33,8 +33,21 @@ int main(int argc, char** argv) {
   run->add_option("--max-steps", maxSteps, "stop after this many steps (for benchmarks)")
       ->check(CLI::PositiveNumber);
   run->add_flag("--quiet", options.quiet, "no progress line or periodic log");
+  long checkpointEvery = 0;
+  run->add_option("--checkpoint-every", checkpointEvery,
+                  "write checkpoint.bin every N steps and at the end (sph resume continues from it)")
+      ->check(CLI::PositiveNumber);
   CLI::App* info = app.add_subcommand("info", "describe a case without running it");
   addCommon(info);
+  CLI::App* resume = app.add_subcommand("resume", "continue a run from its folder's checkpoint.bin");
+  std::string resumeDir;
+  resume->add_option("dir", resumeDir, "run folder")->required();
+  resume->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  resume->add_option("--max-steps", maxSteps, "stop when the run has taken this many steps in all")
+      ->check(CLI::PositiveNumber);
+  resume->add_option("--checkpoint-every", checkpointEvery, "checkpoint interval (default: the run's own)")
+      ->check(CLI::PositiveNumber);
+  resume->add_flag("--quiet", options.quiet, "no progress line or periodic log");
 
   try {
     app.parse(argc, argv);
@@ -44,11 +57,20 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
 
+  if (maxSteps > 0) options.maxSteps = maxSteps;
+  if (checkpointEvery > 0) options.checkpointEvery = checkpointEvery;
+  if (resume->parsed()) {
+    try {
+      return resumeRun(resumeDir, options);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kInternalError;
+    }
+  }
   try {
     const CaseFile c = loadCase(casePath, overrides);
     if (info->parsed()) return infoCase(c);
     options.outDir = outDir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(outDir);
-    if (maxSteps > 0) options.maxSteps = maxSteps;
     return runCase(c, options);
   } catch (const CaseError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -14,6 +14,8 @@
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/cli/stop_signal.hpp"
 #include "io/pvd_series.hpp"
 #include "io/timeseries.hpp"
 #include "io/vtu_writer.hpp"
@@ -23,9 +25,6 @@ namespace sph::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Steps between health checks: cheap, but no need to scan every step.
-constexpr long kHealthInterval = 20;
 
 template <int D>
 std::size_t bytesPerParticle(const Simulation<D>& sim) {
@@ -71,6 +70,12 @@ std::optional<std::string> checkFixedStep(const CaseFile& c, const Simulation<D>
                      c.sourceName, *t.fixedStep_s, lim.min(), lim.binding(), lim.describe());
 }
 
+/// Outputs of a run folder that cannot be written (full disk, read-only place): exit kOutputFailed.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Refuse to overwrite an earlier run unless forced; with --force remove only our own outputs.
 void prepareOutputDir(const fs::path& dir, const std::string& caseName, bool force) {
   std::error_code ec;
@@ -81,13 +86,13 @@ void prepareOutputDir(const fs::path& dir, const std::string& caseName, bool for
       if (!force)
         throw CaseError("--out", {fmt::format("--out = {}: the folder holds an earlier run; choose another "
                                               "folder or pass --force to overwrite it", dir.string())});
-      for (const char* name : {"frames", "timeseries.csv", "case.toml"}) fs::remove_all(dir / name, ec);
+      for (const char* name : {"frames", "timeseries.csv", "case.toml", kCheckpointFile}) fs::remove_all(dir / name, ec);
       fs::remove(dir / (caseName + ".pvd"), ec);
     }
   }
   fs::create_directories(dir / "frames", ec);
   if (ec)
-    throw CaseError("--out", {fmt::format("--out = {}: cannot create the folder: {}", dir.string(), ec.message())});
+    throw OutputError(fmt::format("--out = {}: cannot create the run folder: {}", dir.string(), ec.message()));
 }
 
 std::string formatDuration(double seconds) {
@@ -96,6 +101,223 @@ std::string formatDuration(double seconds) {
   if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, (s / 60) % 60);
   if (s >= 60) return fmt::format("{}m{:02}s", s / 60, s % 60);
   return fmt::format("{}s", s);
+}
+
+/// The run loop of `sph run` and `sph resume`: steps, output, health checks, checkpoints, signals.
+template <int D>
+class RunLoop {
+ public:
+  RunLoop(const CaseFile& c, const RunOptions& opt, Simulation<D>& sim, RunProgress progress)
+      : c_(c), st_(c.settings), opt_(opt), sim_(sim), pr_(progress),
+        pvd_(opt.outDir / (c.name + ".pvd")),
+        series_(opt.outDir / "timeseries.csv", c.referenceTime_s, c.referenceLength_m),
+        lastGood_(sim.store()), lastGoodTime_s_(sim.time()) {
+    if (opt_.checkpointEvery) pr_.checkpointEvery = *opt_.checkpointEvery;
+  }
+
+  /// A fresh run: the t = 0 row and frame.
+  void start() {
+    pr_.dt_s = pr_.firstStep_s = sim_.nextStep();
+    sample();
+    writeFrame();
+    pr_.nextFrame_s = c_.output.interval_s;
+  }
+
+  /// A resumed run: the outputs as the checkpoint recorded them (later ones are overwritten).
+  void resumeFrom(std::vector<std::string> rows, std::vector<PvdSeries::Frame> frames) {
+    series_.restoreRows(std::move(rows));
+    pvd_.restoreFrames(std::move(frames));
+    series_.write();
+    pvd_.write();
+  }
+
+  int run();
+
+ private:
+  void sample() {
+    FluidStats stats = measureFluid(sim_.store(), st_);
+    stats.minPairDistanceOverDx = minPairDistance(sim_.store(), sim_.cells()) / st_.numerics.spacing_m;
+    series_.add(sim_.time(), pr_.dt_s, stats);
+    pr_.lastSample_s = sim_.time();
+    while (pr_.nextSample_s <= sim_.time() + eps()) pr_.nextSample_s += c_.output.sampleInterval_s;
+  }
+  /// A frame of the current state, unless it is on disk already.
+  void writeFrame() {
+    if (sim_.time() <= pr_.lastFrame_s) return;
+    writeFrameOf(sim_.store(), sim_.time(), {});
+  }
+  std::string writeFrameOf(const ParticleStore<D>& store, double time_s, const std::vector<std::uint8_t>& flag) {
+    const std::string rel = fmt::format("frames/{}_{:06}.vtu", c_.name, pr_.nextFrameIndex++);
+    writeVtu(store, opt_.outDir / rel, time_s, VtuCompression::LZ4, flag);
+    pvd_.add(time_s, rel);
+    series_.write();
+    pr_.lastFrame_s = time_s;
+    return rel;
+  }
+  void writeCheckpointNow() {
+    writeCheckpoint(opt_.outDir / kCheckpointFile, c_.resolvedToml, sim_.time(), sim_.steps(), sim_.store(), pr_,
+                    series_.rowTexts(), pvd_.frames());
+  }
+  /// Runs the health monitor; on success remembers the state as the last good one.
+  bool healthy() {
+    if (auto pb = checkHealth(sim_.store(), st_, pr_.dt_s, pr_.firstStep_s)) {
+      reportFailure(*pb);
+      return false;
+    }
+    lastGood_ = sim_.store();
+    lastGoodTime_s_ = sim_.time();
+    lastGoodStep_ = sim_.steps();
+    return true;
+  }
+  void reportFailure(const HealthProblem& pb);
+  double eps() const { return 1e-9 * st_.time.end_s; }
+  void progressLine(double start, double& lastReport, bool tty) const;
+  void printSummary(int exitCode, double wall) const;
+
+  const CaseFile& c_;
+  const Settings& st_;
+  const RunOptions& opt_;
+  Simulation<D>& sim_;
+  RunProgress pr_;
+  PvdSeries pvd_;
+  Timeseries series_;
+  ParticleStore<D> lastGood_;  ///< the state at the last passed health check
+  double lastGoodTime_s_;
+  long lastGoodStep_ = 0;
+};
+
+template <int D>
+void RunLoop<D>::reportFailure(const HealthProblem& pb) {
+  // The last good state is on disk (unless it is already), then the bad one with the culprits marked.
+  const StepLimits lim = stepLimits(lastGood_, st_);
+  double vmax = 0.0;
+  for (Eigen::Index i = 0; i < lastGood_.nFluid; ++i) {
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) v2 += lastGood_.v[d][i] * lastGood_.v[d][i];
+    vmax = std::max(vmax, std::sqrt(v2));
+  }
+  std::string goodFrame = "already written";
+  if (lastGoodTime_s_ > pr_.lastFrame_s) goodFrame = writeFrameOf(lastGood_, lastGoodTime_s_, {});
+  std::vector<std::uint8_t> flag(static_cast<std::size_t>(sim_.store().size()), 0);
+  for (Eigen::Index i : pb.indices) flag[static_cast<std::size_t>(i)] = 1;
+  std::string badFrame = "not written";
+  if (sim_.time() > pr_.lastFrame_s) badFrame = writeFrameOf(sim_.store(), sim_.time(), flag);
+  std::fprintf(stderr,
+               "\nerror: the run failed its health check at step %ld, t = %.6g s (T = %.4f): %s.\n"
+               "  likely cause: %s.\n"
+               "  last good state: step %ld, t = %.6g s (frame %s); the failing state with the particles at "
+               "fault marked by the array health_flag = 1: frame %s\n",
+               sim_.steps(), sim_.time(), sim_.time() / c_.referenceTime_s, pb.what.c_str(),
+               likelyCause(pb, st_, lim, pr_.dt_s, vmax).c_str(), lastGoodStep_, lastGoodTime_s_, goodFrame.c_str(),
+               badFrame.c_str());
+}
+
+template <int D>
+void RunLoop<D>::progressLine(double start, double& lastReport, bool tty) const {
+  const double now = omp_get_wtime();
+  if (opt_.quiet || now - lastReport <= (tty ? 0.25 : 30.0)) return;
+  const double rate = sim_.steps() / (now - start);
+  const double eta = (st_.time.end_s - sim_.time()) / std::max(pr_.dt_s, 1e-300) / rate;
+  const std::string line = fmt::format("step {} t = {:.5g} s T = {:.4f} {:.0f} steps/s ETA {}", sim_.steps(),
+                                       sim_.time(), sim_.time() / c_.referenceTime_s, rate, formatDuration(eta));
+  if (tty) std::fprintf(stderr, "\r%-78s", line.c_str());
+  else std::fprintf(stderr, "%s\n", line.c_str());
+  lastReport = now;
+}
+
+template <int D>
+int RunLoop<D>::run() {
+  const double end = st_.time.end_s;
+  const long healthEvery = std::max<long>(1, st_.health.interval_steps);
+  const bool tty = !opt_.quiet && isatty(fileno(stderr));
+  const double start = omp_get_wtime();
+  const long firstStep = sim_.steps();
+  double lastReport = start;
+  int exitCode = kOk;
+  bool failed = false;
+  installStopHandlers();
+
+  while (sim_.time() < end - eps()) {
+    if (opt_.maxSteps && sim_.steps() >= *opt_.maxSteps) break;
+    pr_.dt_s = std::min(sim_.nextStep(), end - sim_.time());
+    if (st_.time.fixedStep_s && !pr_.unstableWarned && !st_.time.allowUnstable &&
+        pr_.dt_s > 1.0001 * sim_.limits().min()) {
+      std::fprintf(stderr, "\nwarning: t = %.6g s: fixed dt %.4g s now exceeds the stability limit (%s)\n",
+                   sim_.time(), pr_.dt_s, sim_.limits().describe().c_str());
+      pr_.unstableWarned = true;
+    }
+    try {
+      const auto ids = sim_.advance(pr_.dt_s);
+      if (!ids.empty()) {
+        pr_.dropped += static_cast<long>(ids.size());
+        std::string list;
+        for (std::size_t k = 0; k < ids.size() && k < 10; ++k) list += fmt::format("{}{}", k ? ", " : "", ids[k]);
+        std::fprintf(stderr, "\nwarning: t = %.6g s: %zu fluid particle(s) left the domain box and were "
+                     "dropped (ids %s%s); %ld dropped so far\n", sim_.time(), ids.size(), list.c_str(),
+                     ids.size() > 10 ? ", ..." : "", pr_.dropped);
+      }
+    } catch (const DomainExitError& e) {
+      // The escapees are still in the store (mid-step): the health check names and marks them.
+      if (healthy()) std::fprintf(stderr, "\nerror: %s\n", e.what());
+      exitCode = kRunFailed;
+      failed = true;
+      break;
+    }
+    if (sim_.store().nFluid == 0) {
+      std::fprintf(stderr, "\nerror: t = %.6g s: no fluid particle is left in the domain\n", sim_.time());
+      exitCode = kRunFailed;
+      break;
+    }
+    const bool frameDue = sim_.time() >= pr_.nextFrame_s - eps();
+    const bool checkpointDue = pr_.checkpointEvery > 0 && sim_.steps() % pr_.checkpointEvery == 0;
+    // Nothing unchecked reaches the disk: frames and checkpoints only after a passed check.
+    if ((sim_.steps() % healthEvery == 0 || frameDue || checkpointDue || stopSignal()) && !healthy()) {
+      exitCode = kRunFailed;
+      failed = true;
+      break;
+    }
+    if (sim_.time() >= pr_.nextSample_s - eps()) sample();
+    if (frameDue) {
+      writeFrame();
+      while (pr_.nextFrame_s <= sim_.time() + eps()) pr_.nextFrame_s += c_.output.interval_s;
+    }
+    if (checkpointDue) writeCheckpointNow();
+    if (stopSignal()) {
+      exitCode = kInterrupted;
+      break;
+    }
+    progressLine(start, lastReport, tty);
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  if (failed) {
+    series_.write();
+  } else {
+    // The last state lands on disk, with a checkpoint to go on from when asked for (or stopped).
+    if (sim_.time() > pr_.lastSample_s) sample();
+    writeFrame();
+    if (pr_.checkpointEvery > 0 || exitCode == kInterrupted) writeCheckpointNow();
+  }
+  if (exitCode == kInterrupted)
+    std::fprintf(stderr, "stopped by signal %d after step %ld; wrote a frame and %s; continue with: sph resume %s\n",
+                 stopSignal(), sim_.steps(), (opt_.outDir / kCheckpointFile).c_str(), opt_.outDir.c_str());
+  (void)firstStep;
+  printSummary(exitCode, omp_get_wtime() - start);
+  return exitCode;
+}
+
+template <int D>
+void RunLoop<D>::printSummary(int exitCode, double wall) const {
+  const double particleSteps = static_cast<double>(sim_.steps()) * static_cast<double>(sim_.store().size());
+  const PassTimes& pt = sim_.passTimes();
+  std::printf("%s at t = %.6g s (T = %.4f) after %ld steps\n", exitCode == kOk ? "finished" : "stopped",
+              sim_.time(), sim_.time() / c_.referenceTime_s, sim_.steps());
+  std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
+              particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), pr_.nextFrameIndex, opt_.outDir.c_str());
+  std::printf("pass times (s): cell_list %.2f, neighbour_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
+              "wall_stress %.2f, wall_velocity %.2f, hydro %.2f, integrate %.2f\n",
+              pt.cellList, pt.neighbourList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
+              pt.wallVelocity, pt.hydro, pt.integrate);
+  if (pr_.dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", pr_.dropped);
 }
 
 template <int D>
@@ -107,121 +329,40 @@ int runTyped(const CaseFile& c, const RunOptions& opt) {
     return kBadInput;
   }
   prepareOutputDir(opt.outDir, c.name, opt.force);
-  writeFileAtomically(opt.outDir / "case.toml", c.resolvedToml);
+  try {
+    writeFileAtomically(opt.outDir / "case.toml", c.resolvedToml);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
   std::printf("threads: %d\n", omp_get_max_threads());
   printScene(c, sim, stdout);
   std::fflush(stdout);
+  RunLoop<D> loop(c, opt, sim, RunProgress{});
+  loop.start();
+  return loop.run();
+}
 
-  PvdSeries pvd(opt.outDir / (c.name + ".pvd"));
-  Timeseries series(opt.outDir / "timeseries.csv", c.referenceTime_s, c.referenceLength_m);
-  long frame = 0;
-  double lastFrame = -1.0;
-  auto writeFrame = [&]() {
-    if (sim.time() <= lastFrame) return;  // this state is already on disk
-    lastFrame = sim.time();
-    const std::string rel = fmt::format("frames/{}_{:06}.vtu", c.name, frame++);
-    writeVtu(sim.store(), opt.outDir / rel, sim.time());
-    pvd.add(sim.time(), rel);
-    series.write();
-  };
-
-  const double end = st.time.end_s;
-  const double eps = 1e-9 * end;
-  double nextFrame = 0.0, nextSample = 0.0, dt = sim.nextStep();
-  long dropped = 0;
-  bool unstableWarned = false;
-  const bool tty = !opt.quiet && isatty(fileno(stderr));
-  const double start = omp_get_wtime();
-  double lastReport = start;
-  int exitCode = kOk;
-  bool blownUp = false;
-
-  double lastSample = -1.0;
-  auto sample = [&]() {
-    series.add(sim.time(), dt, measureFluid(sim.store(), st));
-    lastSample = sim.time();
-    while (nextSample <= sim.time() + eps) nextSample += c.output.sampleInterval_s;
-  };
-  sample();
-  writeFrame();
-  nextFrame = c.output.interval_s;
-
-  while (sim.time() < end - eps) {
-    if (opt.maxSteps && sim.steps() >= *opt.maxSteps) break;
-    dt = std::min(sim.nextStep(), end - sim.time());
-    if (st.time.fixedStep_s && !unstableWarned && !st.time.allowUnstable && dt > 1.0001 * sim.limits().min()) {
-      std::fprintf(stderr, "\nwarning: t = %.6g s: fixed dt %.4g s now exceeds the stability limit (%s)\n",
-                   sim.time(), dt, sim.limits().describe().c_str());
-      unstableWarned = true;
-    }
-    try {
-      const auto ids = sim.advance(dt);
-      if (!ids.empty()) {
-        dropped += static_cast<long>(ids.size());
-        std::string list;
-        for (std::size_t k = 0; k < ids.size() && k < 10; ++k) list += fmt::format("{}{}", k ? ", " : "", ids[k]);
-        std::fprintf(stderr, "\nwarning: t = %.6g s: %zu fluid particle(s) left the domain box and were "
-                     "dropped (ids %s%s); %ld dropped so far\n", sim.time(), ids.size(), list.c_str(),
-                     ids.size() > 10 ? ", ..." : "", dropped);
-      }
-    } catch (const DomainExitError& e) {
-      std::fprintf(stderr, "\nerror: %s\n", e.what());
-      exitCode = kRunFailed;
-      break;
-    }
-    if (sim.store().nFluid == 0) {
-      std::fprintf(stderr, "\nerror: t = %.6g s: no fluid particle is left in the domain\n", sim.time());
-      exitCode = kRunFailed;
-      break;
-    }
-    if (sim.steps() % kHealthInterval == 0) {
-      if (auto h = checkHealth(sim.store(), st.physics.density_kgm3)) {
-        std::string list;
-        for (std::size_t k = 0; k < h->ids.size(); ++k) list += fmt::format("{}{}", k ? ", " : "", h->ids[k]);
-        std::fprintf(stderr, "\nerror: the run blew up at step %ld, t = %.6g s: %s (particle ids %s); "
-                     "try a smaller time.dt or dt_safety, or more artificial viscosity\n",
-                     sim.steps(), sim.time(), h->reason.c_str(), list.c_str());
-        exitCode = kRunFailed;
-        blownUp = true;
-        break;
-      }
-    }
-    if (sim.time() >= nextSample - eps) sample();
-    if (sim.time() >= nextFrame - eps) {
-      writeFrame();
-      while (nextFrame <= sim.time() + eps) nextFrame += c.output.interval_s;
-    }
-    const double now = omp_get_wtime();
-    if (!opt.quiet && (now - lastReport > (tty ? 0.25 : 30.0))) {
-      const double rate = sim.steps() / (now - start);
-      const double eta = (end - sim.time()) / std::max(dt, 1e-300) / rate;
-      const std::string line = fmt::format("step {} t = {:.5g} s T = {:.4f} {:.0f} steps/s ETA {}", sim.steps(),
-                                           sim.time(), sim.time() / c.referenceTime_s, rate, formatDuration(eta));
-      if (tty) std::fprintf(stderr, "\r%-78s", line.c_str());
-      else std::fprintf(stderr, "%s\n", line.c_str());
-      lastReport = now;
-    }
+template <int D>
+int resumeTyped(const std::filesystem::path& dir, const RunOptions& opt) {
+  const fs::path file = dir / kCheckpointFile;
+  Checkpoint<D> ck = readCheckpoint<D>(file);
+  const CaseFile c = parseCase(ck.resolvedToml, file.string());
+  Simulation<D> sim(c.settings, buildScene<D>(c.settings));
+  try {
+    sim.restore(std::move(ck.store), ck.time_s, ck.steps);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(fmt::format("{}: {}", file.string(), e.what()));
   }
-  if (tty) std::fprintf(stderr, "\n");
-  // The last state lands on disk, also after a domain exit (it is what the user debugs); after a
-  // blow-up the frames already written are the last good ones, so only the series is saved.
-  if (sim.time() > lastSample) sample();
-  if (blownUp) series.write();
-  else writeFrame();
-
-  const double wall = omp_get_wtime() - start;
-  const double particleSteps = static_cast<double>(sim.steps()) * static_cast<double>(sim.store().size());
-  const PassTimes& pt = sim.passTimes();
-  std::printf("%s at t = %.6g s (T = %.4f) after %ld steps\n", exitCode == kOk ? "finished" : "stopped",
-              sim.time(), sim.time() / c.referenceTime_s, sim.steps());
-  std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
-              particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), frame, opt.outDir.c_str());
-  std::printf("pass times (s): cell_list %.2f, neighbour_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
-              "wall_stress %.2f, wall_velocity %.2f, hydro %.2f, integrate %.2f\n",
-              pt.cellList, pt.neighbourList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
-              pt.wallVelocity, pt.hydro, pt.integrate);
-  if (dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", dropped);
-  return exitCode;
+  std::printf("threads: %d\n", omp_get_max_threads());
+  printScene(c, sim, stdout);
+  std::printf("resuming from %s: step %ld, t = %.6g s (T = %.4f)\n", file.c_str(), sim.steps(), sim.time(),
+              sim.time() / c.referenceTime_s);
+  std::fflush(stdout);
+  RunOptions o = opt;
+  o.outDir = dir;
+  RunLoop<D> loop(c, o, sim, ck.progress);
+  loop.resumeFrom(std::move(ck.timeseriesRows), std::move(ck.frames));
+  return loop.run();
 }
 
 template <int D>
@@ -255,6 +396,29 @@ int runCase(const CaseFile& c, const RunOptions& options) {
   } catch (const CaseError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
+  } catch (const std::runtime_error& e) {
+    // Only the writers throw plain runtime_errors here: the run folder cannot take the output.
+    std::fprintf(stderr, "error: output: %s\n", e.what());
+    return kOutputFailed;
+  }
+}
+
+int resumeRun(const std::filesystem::path& dir, const RunOptions& options) {
+  try {
+    const fs::path file = dir / kCheckpointFile;
+    return checkpointDimension(file) == 2 ? resumeTyped<2>(dir, options) : resumeTyped<3>(dir, options);
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "error: the case stored in the checkpoint: %s\n", e.what());
+    return kBadInput;
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: the case stored in the checkpoint: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "error: output: %s\n", e.what());
+    return kOutputFailed;
   }
 }
 

@@ -17,10 +17,12 @@ TEST(DropCoarse, RunsStaysSymmetricAndSpreads) {
   Simulation<2> sim(st, buildScene<2>(st));
   const double w0 = measureFluid(sim.store(), st).width_m;
   double widthAtT1 = 0, widthAtT3 = 0;
+  const double firstStep = sim.nextStep();
   while (sim.time() < 3 * tRef) {
-    sim.advance(sim.nextStep());
+    const double dt = sim.nextStep();
+    sim.advance(dt);
     if (widthAtT1 == 0 && sim.time() >= tRef) widthAtT1 = measureFluid(sim.store(), st).width_m;
-    ASSERT_FALSE(checkHealth(sim.store(), 1000.0).has_value()) << "blew up at t = " << sim.time();
+    ASSERT_FALSE(checkHealth(sim.store(), st, dt, firstStep).has_value()) << "blew up at t = " << sim.time();
   }
   const auto& s = sim.store();
   widthAtT3 = measureFluid(s, st).width_m;

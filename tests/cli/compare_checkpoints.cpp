@@ -1,0 +1,78 @@
+// compare_checkpoints A B: exit 0 if the two checkpoints hold bit-for-bit the same simulation
+// state (time, step count, particle counts and order, every allocated particle array including
+// the predicted fields and derivatives), else print the first difference and exit 1. The output
+// bookkeeping (frame list, timeseries rows) is not compared: an interrupted run has one frame
+// more, at the time it stopped.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "io/checkpoint.hpp"
+
+using namespace sph;
+using namespace sph::io;
+
+namespace {
+
+bool sameBits(const Eigen::ArrayXd& a, const Eigen::ArrayXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
+}
+
+template <int D>
+int compare(const char* fa, const char* fb) {
+  const Checkpoint<D> a = readCheckpoint<D>(fa), b = readCheckpoint<D>(fb);
+  auto differ = [](const char* what) {
+    std::printf("checkpoints differ: %s\n", what);
+    return 1;
+  };
+  if (std::memcmp(&a.time_s, &b.time_s, sizeof(double)) != 0) return differ("time");
+  if (a.steps != b.steps) return differ("step count");
+  const auto& s = a.store;
+  const auto& t = b.store;
+  if (s.nFluid != t.nFluid || s.nWall != t.nWall || s.nDummy != t.nDummy) return differ("particle counts");
+  if (s.id != t.id) return differ("particle ids / order");
+  if (s.kind != t.kind) return differ("kinds");
+  if (s.nearestWall != t.nearestWall) return differ("nearest-wall map");
+  for (int f = 0; f < static_cast<int>(Field::Count); ++f)
+    if (s.isActive(static_cast<Field>(f)) != t.isActive(static_cast<Field>(f))) return differ("active fields");
+  for (int d = 0; d < D; ++d) {
+    if (!sameBits(s.x[d], t.x[d])) return differ("position");
+    if (!sameBits(s.v[d], t.v[d])) return differ("velocity");
+    if (!sameBits(s.vPred[d], t.vPred[d])) return differ("predicted velocity");
+    if (!sameBits(s.dvdt[d], t.dvdt[d])) return differ("acceleration");
+    if (!sameBits(s.vNoSlip[d], t.vNoSlip[d])) return differ("no-slip velocity");
+  }
+  for (std::size_t k = 0; k < s.tau.size(); ++k)
+    if (!sameBits(s.tau[k], t.tau[k])) return differ("stress");
+  if (!sameBits(s.rho, t.rho)) return differ("density");
+  if (!sameBits(s.rhoPred, t.rhoPred)) return differ("predicted density");
+  if (!sameBits(s.drhodt, t.drhodt)) return differ("density rate");
+  if (!sameBits(s.p, t.p)) return differ("pressure");
+  if (!sameBits(s.m, t.m)) return differ("mass");
+  if (!sameBits(s.e, t.e)) return differ("energy");
+  if (!sameBits(s.dedt, t.dedt)) return differ("energy rate");
+  std::printf("checkpoints hold the same state bit for bit: step %ld, t = %.17g s, %ld particles\n", a.steps,
+              a.time_s, static_cast<long>(s.size()));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: compare_checkpoints A B\n");
+    return 2;
+  }
+  try {
+    const int dim = checkpointDimension(argv[1]);
+    if (dim != checkpointDimension(argv[2])) {
+      std::printf("checkpoints differ: dimension\n");
+      return 1;
+    }
+    return dim == 2 ? compare<2>(argv[1], argv[2]) : compare<3>(argv[1], argv[2]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "compare_checkpoints: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Checkpoint/restart and signals through the command line, on the coarse drop (333 fluid
+# particles, 562 steps, cell-order permutations every 50 steps):
+#  1. a run stopped at step 100 (a permutation is due in the next step) and resumed, and a run
+#     stopped at 125, resumed to 260 and resumed again, end in bit-for-bit the same state as an
+#     uninterrupted run (compare_checkpoints compares every particle array), and the resumed
+#     timeseries.csv keeps every row of the uninterrupted one;
+#  2. SIGTERM and SIGINT stop a run after the current step with exit code 4, a frame, a closed
+#     .pvd and a checkpoint; the SIGTERM run resumed also ends in the uninterrupted state;
+#  3. a damaged checkpoint is refused with a reason (exit 2).
+set -euo pipefail
+[ -n "${RESTART_DEBUG:-}" ] && set -x
+sph=$1; compare=$2; src=$3
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "restart: FAIL: $*"; exit 1; }
+case_args=("$src/cases/drop_impact.toml" --set numerics.spacing=0.001 --set time.end=0.01
+           --set output.interval=0.002 --quiet --threads 1)
+
+"$sph" run "${case_args[@]}" --out "$out/A" --checkpoint-every 1000 > "$out/A.log" 2>&1 \
+  || { cat "$out/A.log"; fail "uninterrupted run"; }
+
+# 1. Stopped at step 100 and resumed.
+"$sph" run "${case_args[@]}" --out "$out/B" --checkpoint-every 1000 --max-steps 100 > "$out/B1.log" 2>&1 \
+  || fail "run to step 100"
+grep -q "after 100 steps" "$out/B1.log" || fail "did not stop at step 100"
+"$sph" resume "$out/B" --quiet --threads 1 > "$out/B2.log" 2>&1 || { cat "$out/B2.log"; fail "resume B"; }
+grep -q "resuming from .*step 100" "$out/B2.log" || fail "resume did not start at step 100"
+"$compare" "$out/A/checkpoint.bin" "$out/B/checkpoint.bin" || fail "stopped at 100 + resumed != uninterrupted"
+
+# Stopped twice (125, 260), resumed twice.
+"$sph" run "${case_args[@]}" --out "$out/C" --checkpoint-every 1000 --max-steps 125 > /dev/null 2>&1 || fail "C1"
+cp "$out/C/checkpoint.bin" "$out/C125.bin"
+"$sph" resume "$out/C" --quiet --threads 1 --max-steps 260 > /dev/null 2>&1 || fail "C2"
+"$sph" resume "$out/C" --quiet --threads 1 > /dev/null 2>&1 || fail "C3"
+"$compare" "$out/A/checkpoint.bin" "$out/C/checkpoint.bin" || fail "stopped at 125 and 260 + resumed != uninterrupted"
+# The comparison can fail: the state at step 125 is not the final one.
+set +e; "$compare" "$out/A/checkpoint.bin" "$out/C125.bin" > /dev/null; rc=$?; set -e
+[ $rc -eq 1 ] || fail "compare_checkpoints does not see a difference (exit $rc)"
+
+# Earlier output kept: every row of the uninterrupted series is in the resumed one, every frame
+# the .pvd lists exists, and the .pvd lists the frames before the stop.
+for r in B C; do
+  missing=$({ grep -vxFf "$out/$r/timeseries.csv" "$out/A/timeseries.csv" || true; } | wc -l)
+  [ "$missing" -eq 0 ] || fail "$r: $missing rows of the uninterrupted timeseries missing"
+  for f in $(grep -o 'file="[^"]*"' "$out/$r/drop_impact.pvd" | cut -d'"' -f2); do
+    [ -f "$out/$r/$f" ] || fail "$r: .pvd lists $f which does not exist"
+  done
+  grep -q 'drop_impact_000000.vtu' "$out/$r/drop_impact.pvd" || fail "$r: first frame lost from the .pvd"
+done
+[ "$(grep -c DataSet "$out/B/drop_impact.pvd")" -eq "$(( $(grep -c DataSet "$out/A/drop_impact.pvd") + 1 ))" ] \
+  || fail "B: expected the uninterrupted frames plus the one at the stop"
+
+# 2. Signals. Wait until the run is past its first frame, then signal it.
+signal_run() {  # $1 = signal, $2 = folder
+  "$sph" run "${case_args[@]}" --out "$2" > "$2.log" 2>&1 &
+  local pid=$! i
+  for i in $(seq 1 400); do
+    [ -f "$2/frames/drop_impact_000001.vtu" ] && break
+    sleep 0.02
+  done
+  kill -s "$1" "$pid"
+  set +e; wait "$pid"; local rc=$?; set -e
+  [ $rc -eq 4 ] || { cat "$2.log"; fail "$1: exit $rc, expected 4"; }
+  grep -q "stopped by signal" "$2.log" || fail "$1: no message"
+  [ -f "$2/checkpoint.bin" ] || fail "$1: no checkpoint"
+  tail -1 "$2/drop_impact.pvd" | grep -q '</VTKFile>' || fail "$1: .pvd not closed"
+  ls -a "$2" "$2/frames" | grep -q '\.tmp$' && fail "$1: temporary file left behind"
+  # The last frame is the state at the stop: its time is the checkpoint's.
+  last=$(grep -o 'timestep="[^"]*"' "$2/drop_impact.pvd" | tail -1 | cut -d'"' -f2)
+  grep -q "stopped at t = " "$2.log" || fail "$1: no stop line"
+  /usr/bin/python3 "$src/tests/validation/read_frames.py" "$2" > /dev/null || fail "$1: frames do not read back"
+  echo "$1: stopped with exit 4, last frame at t = $last"
+}
+signal_run TERM "$out/T"
+"$sph" resume "$out/T" --quiet --threads 1 --checkpoint-every 1000 > "$out/T2.log" 2>&1 || fail "resume after SIGTERM"
+"$compare" "$out/A/checkpoint.bin" "$out/T/checkpoint.bin" || fail "SIGTERM + resume != uninterrupted"
+signal_run INT "$out/I"
+
+# 3. A damaged checkpoint is refused, and the run folder is left as it was.
+cp "$out/B/checkpoint.bin" "$out/good.bin"
+head -c 5000 "$out/good.bin" > "$out/B/checkpoint.bin"
+before=$(md5sum "$out/B/timeseries.csv" "$out/B/drop_impact.pvd")
+set +e; "$sph" resume "$out/B" > "$out/bad.log" 2>&1; rc=$?; set -e
+[ $rc -eq 2 ] || fail "truncated checkpoint: exit $rc, expected 2"
+grep -q "not a usable checkpoint" "$out/bad.log" || fail "truncated checkpoint: no reason"
+[ "$before" = "$(md5sum "$out/B/timeseries.csv" "$out/B/drop_impact.pvd")" ] || fail "truncated checkpoint: outputs changed"
+echo "restart: OK"
