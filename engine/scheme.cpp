@@ -14,6 +14,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   s.gravity = g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0;
   s.energy = settings.physics.computeEnergy;
   s.gradientCorrection = s.stress && settings.numerics.gradientCorrection;
+  s.densityDiffusion = settings.physics.densityDiffusion > 0.0;
   return s;
 }
 
@@ -25,7 +26,7 @@ std::vector<std::string> Scheme::passes() const {
   if (stress && walls) p.push_back("wall_stress");
   if (laplacianViscosity) p.push_back("wall_velocity");
   // One sweep computes continuity, momentum and energy; its terms are listed.
-  std::string hydro = "hydro(continuity+pressure";
+  std::string hydro = densityDiffusion ? "hydro(continuity+density_diffusion+pressure" : "hydro(continuity+pressure";
   if (stress) hydro += "+stress";
   if (laplacianViscosity) hydro += "+laplacian_viscosity";
   if (artificialViscosity) hydro += "+artificial_viscosity";

@@ -18,6 +18,7 @@ struct Scheme {
   bool gravity = false;              ///< body force term (g != 0)
   bool energy = false;               ///< energy term of the hydro pass and the e field
   bool gradientCorrection = false;   ///< renormalised velocity gradient (with stress only)
+  bool densityDiffusion = false;     ///< delta-SPH term in continuity (delta > 0)
 
   /// Pass names in the order they run each step.
   std::vector<std::string> passes() const;

@@ -14,6 +14,7 @@
 #include "engine/parallel.hpp"
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "kernels/density_diffusion.hpp"
 #include "kernels/wendland_c2.hpp"
 
 namespace sph {
@@ -83,23 +84,30 @@ void Simulation<D>::chooseForces(const Kernel& kernel) {
   const PhysicsSettings& ph = settings_.physics;
   // One dispatch per run over the compile-time terms; nothing is decided inside the loops.
   // Each level picks one term's policy and hands it on; the innermost stores the instantiation.
-  auto withTerms = [&](auto stress, auto visc, auto laplacian) {
+  auto withTerms = [&](auto stress, auto visc, auto laplacian, auto diffusion) {
     constexpr bool kStress = decltype(stress)::value;
     const int key = (scheme_.gravity ? 1 : 0) + (scheme_.energy ? 2 : 0);
     switch (key) {
-      case 0: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, false>>(kernel, visc, laplacian); }; break;
-      case 1: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, false>>(kernel, visc, laplacian); }; break;
-      case 2: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, true>>(kernel, visc, laplacian); }; break;
-      default: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, true>>(kernel, visc, laplacian); }; break;
+      case 0: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, false>>(kernel, visc, laplacian, diffusion); }; break;
+      case 1: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, false>>(kernel, visc, laplacian, diffusion); }; break;
+      case 2: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, true>>(kernel, visc, laplacian, diffusion); }; break;
+      default: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, true>>(kernel, visc, laplacian, diffusion); }; break;
     }
+  };
+  auto withDiffusion = [&](auto stress, auto visc, auto laplacian) {
+    if (scheme_.densityDiffusion)
+      withTerms(stress, visc, laplacian,
+                kernels::DeltaSphDensityDiffusion(ph.densityDiffusion, h_, ph.soundSpeed_ms, ph.density_kgm3));
+    else
+      withTerms(stress, visc, laplacian, kernels::NoDensityDiffusion{});
   };
   auto withViscous = [&](auto visc) {
     if (scheme_.stress)
-      withTerms(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
+      withDiffusion(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
     else if (scheme_.laplacianViscosity)
-      withTerms(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
+      withDiffusion(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
     else
-      withTerms(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
+      withDiffusion(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
   };
   if (scheme_.artificialViscosity)
     withViscous(kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
@@ -108,8 +116,9 @@ void Simulation<D>::chooseForces(const Kernel& kernel) {
 }
 
 template <int D>
-template <class Terms, class Kernel, class Visc, class Laplacian>
-void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian) {
+template <class Terms, class Kernel, class Visc, class Laplacian, class Diffusion>
+void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian,
+                              const Diffusion& diffusion) {
   constexpr bool kStress = Terms::stress;
   const Vec3& g = settings_.physics.gravity_ms2;
   {
@@ -144,9 +153,9 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   {
     ScopedTimer t(times_.hydro);
     if constexpr (kStress)
-      hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g);
+      hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g, diffusion);
     else
-      hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g);
+      hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g, diffusion);
   }
 }
 

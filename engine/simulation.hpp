@@ -97,8 +97,8 @@ class Simulation {
   NeighbourList<D> neighbours_;
   /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
   std::function<void(Simulation&)> forces_;
-  template <class Terms, class Kernel, class Visc, class Laplacian>
-  void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian);
+  template <class Terms, class Kernel, class Visc, class Laplacian, class Diffusion>
+  void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian, const Diffusion& diffusion);
   template <class Kernel>
   void chooseForces(const Kernel& kernel);
 

@@ -421,6 +421,7 @@ class CaseValidator {
     readDomain(section(r, "domain"));
     readOutput(section(r, "output"));
     readBoundary(section(r, "boundary"));
+    readHealth(section(r, "health"));
     readFluids(r);
     readWalls(r);
     r.reportUnknown();
@@ -488,6 +489,8 @@ class CaseValidator {
     p.avAlpha = r.number("av_alpha", "", Need::Optional, kNonNegative).value_or(0.0);
     p.avBeta = r.number("av_beta", "", Need::Optional, kNonNegative).value_or(0.0);
     p.computeEnergy = r.boolean("energy").value_or(true);
+    // Molteni & Colagrossi's delta is about 0.1; above 1 the diffusion dominates the continuity equation.
+    p.densityDiffusion = r.number("density_diffusion", "", Need::Optional, inClosedRange(0.0, 1.0)).value_or(0.0);
     r.reportUnknown();
   }
 
@@ -633,6 +636,19 @@ class CaseValidator {
     } else if (interval) {
       o.sampleInterval_s = *interval / 10.0;
     }
+    r.reportUnknown();
+  }
+
+  void readHealth(const toml::table& t) {
+    TableReader r(t, "health", problems_);
+    HealthSettings& h = settings().health;
+    if (auto v = r.integer("interval", Need::Optional, "an integer >= 1 (steps)")) {
+      if (*v >= 1) h.interval_steps = static_cast<long>(*v);
+      else r.fail("interval", "steps", "must be >= 1");
+    }
+    const Rule fraction{[](double v) { return v > 0 && v < 1; }, "must be in (0, 1)"};
+    if (auto v = r.number("max_density_deviation", "", Need::Optional, fraction)) h.maxDensityDeviation = *v;
+    if (auto v = r.number("min_dt_fraction", "", Need::Optional, fraction)) h.minStepFraction = *v;
     r.reportUnknown();
   }
 

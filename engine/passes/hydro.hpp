@@ -9,10 +9,12 @@
 /// instead of three is the cheap way (measured: bench/results/skip.md). Walls and dummies take
 /// part with their own (zero) velocity in continuity. Gravity, energy, stress and the viscosity
 /// policies are compile-time: a term a scene does not use is not in its loop.
+/// Optionally a density diffusion term in continuity (kernels/density_diffusion.hpp).
 /// Reads x, vPred, rhoPred, p, m, tau; writes drhodt, dvdt, dedt (fluid range).
 #include "engine/cell_list.hpp"
 #include "engine/passes/pair_force.hpp"
 #include "engine/settings.hpp"
+#include "kernels/density_diffusion.hpp"
 
 namespace sph {
 
@@ -30,10 +32,11 @@ struct HydroTerms {
 
 /// The sweep's work for one fluid particle i (its neighbours' sums; writes row i only, so the
 /// particles can be shared among threads in any way without atomics).
-template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian>
+template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian,
+          class Diffusion = kernels::NoDensityDiffusion>
 inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const Viscosity& visc, const Laplacian& laplacian,
-                          const Vec3& gravity_ms2, Eigen::Index i) {
+                          const Vec3& gravity_ms2, Eigen::Index i, const Diffusion& diffusion = {}) {
   const PairSide<D> si = loadSide(s, i);
   std::array<double, D> acc{};
   double drho = 0.0, work = 0.0;
@@ -55,6 +58,13 @@ inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, con
       for (int d = 0; d < D; ++d) vx += (si.v[d] - s.vPred[d][j]) * x_ij[d];
       drho += s.m[j] * vx * gf;
     }
+    if constexpr (Terms::continuity && Diffusion::enabled) {
+      if (j < s.nFluid) {  // fluid-fluid pairs only
+        double gx = 0.0;
+        for (int d = 0; d < D; ++d) gx += gravity_ms2[d] * x_ij[d];
+        drho += diffusion.pairRate(s.rhoPred[j] - si.rho, gx, r * r, gf) * s.m[j] / s.rhoPred[j];
+      }
+    }
   });
   if constexpr (Terms::momentum) {
     for (int d = 0; d < D; ++d) {
@@ -67,16 +77,18 @@ inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, con
 }
 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself.
-template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian>
+template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian,
+          class Diffusion = kernels::NoDensityDiffusion>
 void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
-               const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2) {
+               const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2,
+               const Diffusion& diffusion = {}) {
   const Eigen::Index n = s.nFluid;
   // Static: neighbour counts are nearly uniform, and contiguous chunks keep each thread's
   // writes in its own cache lines. Dynamic(64) measured within 5% (bench/results/performance.md;
   // slightly ahead on the oversubscribed shared machine, where it works around a descheduled thread).
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i)
-    hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i);
+    hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i, diffusion);
 }
 
 }  // namespace sph
