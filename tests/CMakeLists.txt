@@ -41,3 +41,5 @@ target_link_libraries(compare_checkpoints PRIVATE sph_io)
 add_test(NAME cli_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh
          $<TARGET_FILE:sph> $<TARGET_FILE:compare_checkpoints> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_restart PROPERTIES LABELS validation TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME cli_health COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/health.sh $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_health PROPERTIES LABELS validation TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)
