@@ -211,7 +211,8 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
 
 std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double dt_s,
                         double maxSpeed_ms) {
-  if (dt_s > 1.0001 * lim.min())
+  // Only a fixed step can be above the limit: an automatic one is the limit at its step's start.
+  if (st.time.fixedStep_s && dt_s > 1.0001 * lim.min())
     return fmt::format("the time step {:.3g} s is above the {} limit {:.3g} s ({}); use time.dt = \"auto\" "
                        "or a smaller fixed dt", dt_s, lim.binding(), lim.min(), lim.describe());
   const double c0 = st.physics.soundSpeed_ms;

@@ -1,5 +1,7 @@
 #include "engine/scene_builder.hpp"
 
+#include "engine/cell_list.hpp"
+#include "engine/diagnostics.hpp"
 #include "kernels/tait.hpp"
 
 #include <algorithm>
@@ -232,6 +234,48 @@ void wrapPeriodic(std::vector<Point<D>>& points, const DomainSettings& domain, d
 
 }  // namespace
 
+/// A fluid block that overlaps a wall would start with particles inside the solid or on top of
+/// wall particles (a pressure spike at step one): refuse it. Fluid may touch a wall (a box's first
+/// row sits dx/2 from it) but not come closer than 0.45 dx to a wall or dummy particle, nor lie
+/// behind a wall's surface.
+template <int D>
+void checkFluidClearOfWalls(const ParticleStore<D>& s, const Settings& settings,
+                            const std::vector<std::size_t>& blockEnd) {
+  if (s.nWall + s.nDummy == 0) return;
+  const double dx = settings.numerics.spacing_m;
+  std::array<double, D> lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo[d] = s.x[d].minCoeff();
+    hi[d] = s.x[d].maxCoeff();
+  }
+  CellList<D> cells(lo, hi, dx);
+  cells.build(s);
+  Eigen::Index culprit = -1;
+  double closest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < s.nFluid && culprit < 0; ++i)
+    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
+      if (j >= s.nFluid && r < 0.45 * dx && culprit < 0) {
+        culprit = i;
+        closest = r;
+      }
+    });
+  std::string how;
+  if (culprit >= 0) {
+    how = "lies " + std::to_string(closest / dx) + " dx from a wall particle";
+  } else {
+    const auto inside = particlesInsideWalls(s, settings);
+    if (inside.empty()) return;
+    culprit = inside.front();
+    how = "lies behind a wall's surface (inside the solid)";
+  }
+  const std::size_t block = static_cast<std::size_t>(
+      std::upper_bound(blockEnd.begin(), blockEnd.end(), static_cast<std::size_t>(culprit)) - blockEnd.begin());
+  std::string at = "(";
+  for (int d = 0; d < D; ++d) at += (d ? ", " : "") + std::to_string(s.x[d][culprit]);
+  throw SceneError("fluid[" + std::to_string(block) + "] overlaps a wall: its particle at " + at + ") m " + how +
+                   "; keep fluid blocks at least half a spacing (numerics.spacing) clear of every [[wall]]");
+}
+
 int dummyLayers(const WallSpec& wall, const Settings& settings) {
   if (wall.layers > 0) return wall.layers;
   // Support radius is 2h = 2 (h/dx) dx: that many lattice rows, rounded up.
@@ -244,7 +288,11 @@ ParticleStore<D> buildScene(const Settings& settings) {
   const double rho0 = settings.physics.density_kgm3;
   const double mass = rho0 * std::pow(dx, D);
   FluidPoints<D> fluid;
-  for (const FluidBlock& b : settings.fluids) addFluidBlock(fluid, b, settings);
+  std::vector<std::size_t> blockEnd;  // fluid particles of block k end at blockEnd[k]
+  for (const FluidBlock& b : settings.fluids) {
+    addFluidBlock(fluid, b, settings);
+    blockEnd.push_back(fluid.position.size());
+  }
   for (Point<D>& p : fluid.position)  // e.g. a disc placed across a periodic face
     for (int d = 0; d < D; ++d)
       if (settings.domain.periodic[d]) {
@@ -314,6 +362,7 @@ ParticleStore<D> buildScene(const Settings& settings) {
     }
     wallOffset += static_cast<std::int32_t>(w.wall.size());
   }
+  checkFluidClearOfWalls(s, settings, blockEnd);
   return s;
 }
 

@@ -64,7 +64,9 @@ struct DomainSettings {
 /// The run's health monitor (engine/diagnostics): what counts as a failed run.
 struct HealthSettings {
   long interval_steps = 20;          ///< steps between checks
-  double maxDensityDeviation = 0.1;  ///< |rho/rho0 - 1| above this fails the run
+  /// |rho/rho0 - 1| above this fails the run. Not a few per cent: the paper case itself peaks at
+  /// 14% on the two particles first hit at impact (dx = 0.2 mm), a transient, not a blow-up.
+  double maxDensityDeviation = 0.25;
   /// dt below this fraction of the first step fails the run (automatic dt only).
   double minStepFraction = 1e-3;
 };
