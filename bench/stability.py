@@ -248,6 +248,7 @@ def write_png(rows, path):
 
 
 def main():
+    global SPH
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="only U = 1, eta = 4 (a smoke test)")
@@ -257,7 +258,6 @@ def main():
     speeds, viscs = ([1.0], [4.0]) if a.quick else (SPEEDS, VISCOSITIES)
     work = tempfile.mkdtemp(prefix="sph_stability_")
     # A private copy of the binary: a rebuild during the sweep must not pull it from under the runs.
-    global SPH
     shutil.copy2(SPH, os.path.join(work, "sph"))
     SPH = os.path.join(work, "sph")
     t0 = time.time()

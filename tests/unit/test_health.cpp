@@ -101,8 +101,12 @@ TEST(Health, LikelyCauseNamesTheLimitAStepExceeds) {
   const StepLimits lim = sim.limits();
   HealthProblem pb;
   pb.failure = HealthFailure::NonFinite;
+  d.st.time.fixedStep_s = 3.0 * lim.min();
   const std::string cause = likelyCause(pb, d.st, lim, 3.0 * lim.min(), 1.0);
   EXPECT_NE(cause.find(std::string("above the ") + lim.binding() + " limit"), std::string::npos) << cause;
+  // An automatic step is at the limit by construction: another cause is named.
+  d.st.time.fixedStep_s.reset();
+  EXPECT_EQ(likelyCause(pb, d.st, lim, 3.0 * lim.min(), 1.0).find("above the"), std::string::npos);
   pb.failure = HealthFailure::DensityDeviation;
   EXPECT_NE(likelyCause(pb, d.st, lim, 0.5 * lim.min(), 5.0).find("too fast for the sound speed"), std::string::npos);
 }
