@@ -8,6 +8,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# The "fuzz" preset: only the libFuzzer target for the case parser (clang; bench/fuzz_case_parser.sh).
+# toml++ is compiled header-only into it, so the parser itself is instrumented too.
+option(SPH_FUZZ "Build only the case-parser fuzz target (clang, libFuzzer + ASan + UBSan)" OFF)
+if(SPH_FUZZ)
+  find_package(fmt REQUIRED)
+  # float-cast-overflow stays recoverable so tests/fuzz/ubsan.supp can name the one known case.
+  set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+      -fsanitize-recover=float-cast-overflow -fno-omit-frame-pointer)
+  add_executable(fuzz_case_parser tests/fuzz/fuzz_case_parser.cpp io/case_file.cpp)
+  target_include_directories(fuzz_case_parser PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fuzz_case_parser PRIVATE TOML_HEADER_ONLY=1)
+  target_compile_options(fuzz_case_parser PRIVATE ${sanitizers} -g)
+  target_link_options(fuzz_case_parser PRIVATE ${sanitizers})
+  target_link_libraries(fuzz_case_parser PRIVATE fmt::fmt)
+  return()
+endif()
 option(SPH_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

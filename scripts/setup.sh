@@ -8,6 +8,9 @@ cd "$(dirname "$0")/.."
 packages=(g++ make cmake libeigen3-dev libvtk9-dev libgtest-dev libbenchmark-dev
           libtomlplusplus-dev libcli11-dev libfmt-dev python3-vtk9 python3-matplotlib
           paraview xvfb xauth)
+# --fuzz: also clang and libFuzzer for bench/fuzz_case_parser.sh (not needed by the tests).
+fuzz=0
+[ "${1:-}" = "--fuzz" ] && { fuzz=1; packages+=(clang-14 libclang-rt-14-dev); }
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,5 +28,6 @@ fi
 # ParaView's Python side, unpacked beside VTK rather than installed (see the script).
 bash scripts/setup_figures.sh > /dev/null
 
+[ $fuzz -eq 1 ] && exit 0  # the fuzz bench configures its own build
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
 cmake --build build -j"$(nproc)"
