@@ -123,3 +123,17 @@ TEST(Scheme, NoWallsEqualsAWallOutOfReach) {
       EXPECT_NEAR(a.store().v[d][i], b.store().v[d][i], 1e-12);
     }
 }
+
+TEST(Scheme, NoDensityDiffusionEqualsDeltaZero) {
+  Settings st = scenes::dropImpact(1e-3);
+  const Scheme off = resolveScheme(st, true);
+  ASSERT_FALSE(off.densityDiffusion);
+  Scheme forcedOn = off;
+  forcedOn.densityDiffusion = true;  // the delta-SPH term with delta = 0
+  expectSameMotion(run(st, forcedOn), run(st, off));
+  // With delta = 0.1 it is in the pass list and changes the densities.
+  st.physics.densityDiffusion = 0.1;
+  const Scheme on = resolveScheme(st, true);
+  EXPECT_NE(on.passes().back().find("density_diffusion"), std::string::npos);
+  EXPECT_FALSE((run(st, on).rho == run(st, off).rho).all());
+}
