@@ -169,6 +169,12 @@ FIELDS = ["av_alpha", "density_diffusion", "spacing_m", "speed_ms", "viscosity_P
           "max_inside_wall", "energy_drift", "wall_s"]
 
 
+def median(rows, key, scale):
+    vals = sorted(float(r[key]) * scale for r in rows
+                  if r["outcome"] != "failed" and isinstance(r.get(key), float) and math.isfinite(r[key]))
+    return f"{vals[len(vals) // 2]:.3g}" if vals else "-"
+
+
 def write_md(rows, path, total_wall, jobs):
     sets = OPTION_SETS
     with open(path, "w") as f:
@@ -179,8 +185,10 @@ def write_md(rows, path, total_wall, jobs):
         f.write("Outcomes: **sound** = finished with max density deviation < 3%, min pair distance > 0.5 dx and no "
                 "particle inside the wall in any sample; **unsound** = finished but one of those violated; "
                 "**failed** = stopped by the health monitor (reason given).\n\n")
-        f.write("## Counts per option set\n\n| av_alpha | delta | sound | finished, unsound | failed | failure reasons |\n"
-                "|---|---|---|---|---|---|\n")
+        f.write("## Counts per option set\n\nMedians over the runs that finished.\n\n"
+                "| av_alpha | delta | sound | finished, unsound | failed | failure reasons | median min pair/dx | "
+                "median max dev (%) | median energy drift (% KE0) |\n"
+                "|---|---|---|---|---|---|---|---|---|\n")
         for a, d in sets:
             sub = [r for r in rows if r["av_alpha"] == a and r["density_diffusion"] == d]
             reasons = {}
@@ -190,7 +198,10 @@ def write_md(rows, path, total_wall, jobs):
             f.write(f"| {a} | {d} | {sum(r['outcome'] == 'sound' for r in sub)} | "
                     f"{sum(r['outcome'] == 'finished, unsound' for r in sub)} | "
                     f"{sum(r['outcome'] == 'failed' for r in sub)} | "
-                    + ", ".join(f"{k} {v}" for k, v in sorted(reasons.items())) + " |\n")
+                    + ", ".join(f"{k} {v}" for k, v in sorted(reasons.items())) + " | "
+                    + " | ".join(median(sub, key, scale) for key, scale in
+                                 [("min_pair_over_dx", 1), ("max_density_deviation", 100), ("energy_drift", 100)])
+                    + " |\n")
         f.write("\n## Counts per dt factor (all option sets)\n\n| dt / limit | sound | unsound | failed |\n|---|---|---|---|\n")
         for fac in DT_FACTORS:
             sub = [r for r in rows if r["dt_factor"] == fac]
@@ -216,7 +227,7 @@ def write_png(rows, path):
     from matplotlib.colors import ListedColormap
     code = {"sound": 0, "finished, unsound": 1, "failed": 2, "error": 3}
     cmap = ListedColormap(["#2ca02c", "#ffbf00", "#d62728", "#7f7f7f"])
-    fig, axes = plt.subplots(1, 4, figsize=(20, 7), sharey=True)
+    fig, axes = plt.subplots(1, 4, figsize=(22, 9), sharey=True)
     ylabels = [f"U={U:g} eta={eta:g}" for U in SPEEDS for eta in VISCOSITIES]
     xlabels = [f"{dx * 1e3:g}mm x{fac:g}" for dx in SPACINGS for fac in DT_FACTORS]
     for ax, (a, d) in zip(axes, OPTION_SETS):
@@ -228,12 +239,13 @@ def write_png(rows, path):
             y = SPEEDS.index(r["speed_ms"]) * len(VISCOSITIES) + VISCOSITIES.index(r["viscosity_Pas"])
             x = SPACINGS.index(r["spacing_m"]) * len(DT_FACTORS) + DT_FACTORS.index(r["dt_factor"])
             grid[y][x] = code[r["outcome"]]
-            dev = r.get("max_density_deviation")
-            text[y][x] = f"{100 * dev:.1f}" if isinstance(dev, float) and math.isfinite(dev) else ""
+            dev, pair = r.get("max_density_deviation"), r.get("min_pair_over_dx")
+            ok = lambda v: isinstance(v, float) and math.isfinite(v)
+            text[y][x] = (f"{100 * dev:.1f}" if ok(dev) else "") + ("\n" + f"{pair:.2f}" if ok(pair) else "")
         ax.imshow(grid, cmap=cmap, vmin=0, vmax=3, aspect="auto")
         for y, row in enumerate(text):
             for x, t in enumerate(row):
-                ax.text(x, y, t, ha="center", va="center", fontsize=6)
+                ax.text(x, y, t, ha="center", va="center", fontsize=5, linespacing=0.9)
         ax.set_xticks(range(len(xlabels)))
         ax.set_xticklabels(xlabels, rotation=90, fontsize=7)
         ax.set_yticks(range(len(ylabels)))
@@ -242,7 +254,8 @@ def write_png(rows, path):
         ax.set_xlabel("spacing x (dt / limit)")
     handles = [plt.Rectangle((0, 0), 1, 1, color=cmap(i)) for i in range(4)]
     fig.legend(handles, ["sound", "finished, unsound", "failed (health monitor)", "error"], loc="lower center", ncol=4)
-    fig.suptitle("Drop impact stability map to T = 1 (cell text: max density deviation, %)")
+    fig.suptitle("Drop impact stability map to T = 1 (cell text: max density deviation in %, "
+                 "then min pair distance / dx)")
     fig.tight_layout(rect=(0, 0.05, 1, 0.96))
     fig.savefig(path, dpi=110)
 
@@ -252,7 +265,24 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="only U = 1, eta = 4 (a smoke test)")
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite stability.md and .png from an existing stability.csv without running")
     a = ap.parse_args()
+    if a.report_only:
+        with open(os.path.join(RESULTS, "stability.csv")) as f:
+            rows = list(csv.DictReader(f))
+        for r in rows:
+            for k, v in r.items():
+                if k not in ("outcome", "reason"):
+                    try:
+                        r[k] = int(v) if k in ("exit_code", "steps", "max_inside_wall") else float(v)
+                    except ValueError:
+                        pass
+        with open(os.path.join(RESULTS, "stability.md")) as f:
+            m = re.search(r"runs, (\d+) s wall on (\d+)", f.read())
+        write_md(rows, os.path.join(RESULTS, "stability.md"), float(m.group(1)), int(m.group(2)))
+        write_png(rows, os.path.join(RESULTS, "stability.png"))
+        return
     if not os.access(SPH, os.X_OK):
         sys.exit(f"{SPH} not found: build first (bash scripts/setup.sh)")
     speeds, viscs = ([1.0], [4.0]) if a.quick else (SPEEDS, VISCOSITIES)
