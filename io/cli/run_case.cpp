@@ -160,7 +160,8 @@ class RunLoop {
   }
   /// Runs the health monitor; on success remembers the state as the last good one.
   bool healthy() {
-    if (auto pb = checkHealth(sim_.store(), st_, pr_.dt_s, pr_.firstStep_s)) {
+    // The step the state allows (not the last step of a run, cut short to land on time.end).
+    if (auto pb = checkHealth(sim_.store(), st_, sim_.nextStep(), pr_.firstStep_s)) {
       reportFailure(*pb);
       return false;
     }
@@ -231,7 +232,6 @@ int RunLoop<D>::run() {
   const long healthEvery = std::max<long>(1, st_.health.interval_steps);
   const bool tty = !opt_.quiet && isatty(fileno(stderr));
   const double start = omp_get_wtime();
-  const long firstStep = sim_.steps();
   double lastReport = start;
   int exitCode = kOk;
   bool failed = false;
@@ -289,6 +289,11 @@ int RunLoop<D>::run() {
     progressLine(start, lastReport, tty);
   }
   if (tty) std::fprintf(stderr, "\n");
+  // The final state is checked too before it lands on disk.
+  if (!failed && exitCode != kRunFailed && !healthy()) {
+    exitCode = kRunFailed;
+    failed = true;
+  }
   if (failed) {
     series_.write();
   } else {
@@ -300,7 +305,6 @@ int RunLoop<D>::run() {
   if (exitCode == kInterrupted)
     std::fprintf(stderr, "stopped by signal %d after step %ld; wrote a frame and %s; continue with: sph resume %s\n",
                  stopSignal(), sim_.steps(), (opt_.outDir / kCheckpointFile).c_str(), opt_.outDir.c_str());
-  (void)firstStep;
   printSummary(exitCode, omp_get_wtime() - start);
   return exitCode;
 }
