@@ -111,7 +111,7 @@ class RunLoop {
       : c_(c), st_(c.settings), opt_(opt), sim_(sim), pr_(progress),
         pvd_(opt.outDir / (c.name + ".pvd")),
         series_(opt.outDir / "timeseries.csv", c.referenceTime_s, c.referenceLength_m),
-        lastGood_(sim.store()), lastGoodTime_s_(sim.time()) {
+        lastGood_(sim.store()), lastGoodTime_s_(sim.time()), lastGoodStep_(sim.steps()) {
     if (opt_.checkpointEvery) pr_.checkpointEvery = *opt_.checkpointEvery;
   }
 
@@ -184,7 +184,7 @@ class RunLoop {
   Timeseries series_;
   ParticleStore<D> lastGood_;  ///< the state at the last passed health check
   double lastGoodTime_s_;
-  long lastGoodStep_ = 0;
+  long lastGoodStep_;
 };
 
 template <int D>
