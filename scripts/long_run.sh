@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The long run of issue 6: the drop case at the paper's resolution (dx = 0.2 mm, 9579 particles)
 # to T = t U / D = 20, i.e. time.end = 20 x case.reference_time (0.02 s) = 0.4 s, with 2 threads
-# (142223 steps: about 12 minutes on 2 idle cores, 53 on the shared machine), checkpointed every
+# (142223 steps: about 11 minutes on 2 idle cores at the 212 steps/s of the T = 6 figure; it took
+# 53 on the shared machine), checkpointed every
 # 20000 steps (an interrupted run goes on with `build/sph resume runs/long_T20`). Then
 # scripts/long_run_report.py checks it stayed sound (no NaN, no penetration, density deviation
 # under 3%, min pair distance / dx above 0.5, over every timeseries sample) and writes
