@@ -45,9 +45,9 @@ ok = {
     "max density deviation < 3%": dev < 0.03,
     "min pair distance / dx > 0.5": pair > 0.5,
 }
-print(f"# Long run: drop impact at dx = 0.2 mm to T = 20\n")
-print("Reproduce: `bash scripts/long_run.sh` (runs `sph run cases/drop_impact.toml --set time.end=0.4 "
-      "--threads 2 --checkpoint-every 20000`, then this report).\n")
+print(f"# Long run: drop impact at dx = 0.2 mm to T = {float(last['T']):.3g}\n")
+print(f"Reproduce: `{os.environ.get('REPRODUCE', 'bash scripts/long_run.sh')}` (runs `sph run cases/drop_impact.toml "
+      f"--set time.end=0.4 --threads 2 --checkpoint-every 20000` plus any options given, then this report).\n")
 if case:
     print(f"- scene: {case.group(1)}")
 if m:
