@@ -59,7 +59,9 @@ class Writer {
     static_assert(std::is_trivially_copyable_v<T>);
     buf_.append(reinterpret_cast<const char*>(&value), sizeof(T));
   }
-  void bytes(const void* data, std::size_t n) { buf_.append(static_cast<const char*>(data), n); }
+  void bytes(const void* data, std::size_t n) {
+    if (n > 0) buf_.append(static_cast<const char*>(data), n);  // an empty vector's data() may be null
+  }
   void string(const std::string& s) {
     put<std::uint64_t>(s.size());
     buf_ += s;
@@ -87,6 +89,7 @@ class Reader {
     return value;
   }
   void bytes(void* out, std::size_t n) {
+    if (n == 0) return;  // memcpy to an empty vector's null data() is undefined even for 0 bytes
     need(n);
     std::memcpy(out, data_.data() + pos_, n);
     pos_ += n;

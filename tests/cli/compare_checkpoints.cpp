@@ -15,7 +15,8 @@ using namespace sph::io;
 namespace {
 
 bool sameBits(const Eigen::ArrayXd& a, const Eigen::ArrayXd& b) {
-  return a.size() == b.size() &&
+  if (a.size() != b.size()) return false;
+  return a.size() == 0 ||  // an unallocated field: no data pointer to compare
          std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
 }
 
