@@ -15,8 +15,12 @@ option(SPH_FUZZ "Build only the case-parser fuzz target (clang, libFuzzer + ASan
 if(SPH_FUZZ)
   find_package(fmt REQUIRED)
   # float-cast-overflow stays recoverable so tests/fuzz/ubsan.supp can name the one known case.
+  # -fno-sanitize=unreachable: toml++ 3.3.0 (Debian 12) reaches TOML_UNREACHABLE in
+  # is_non_ascii_horizontal_whitespace on some non-ASCII input (reproducer:
+  # tests/fuzz/toml_unreachable.input; the release sph rejects that file with a syntax error);
+  # a fatal check that cannot be suppressed by name, so it is left out to let the fuzzer go on.
   set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-      -fsanitize-recover=float-cast-overflow -fno-omit-frame-pointer)
+      -fsanitize-recover=float-cast-overflow -fno-sanitize=unreachable -fno-omit-frame-pointer)
   add_executable(fuzz_case_parser tests/fuzz/fuzz_case_parser.cpp io/case_file.cpp)
   target_include_directories(fuzz_case_parser PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fuzz_case_parser PRIVATE TOML_HEADER_ONLY=1)
