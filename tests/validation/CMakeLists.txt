@@ -10,31 +10,36 @@ endforeach()
 
 # Each validation case file at a coarse spacing (seconds), measured by scripts/accuracy/measure.py
 # against its analytic solution or reference data. Tolerances, and why:
-function(sph_accuracy_test case checks)
-  add_test(NAME accuracy_${case}
+function(sph_accuracy_test name case checks)
+  add_test(NAME accuracy_${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_case.sh $<TARGET_FILE:sph>
                    ${PROJECT_SOURCE_DIR} ${case} "${checks}" ${ARGN})
-  set_tests_properties(accuracy_${case} PROPERTIES LABELS validation TIMEOUT 300
+  set_tests_properties(accuracy_${name} PROPERTIES LABELS validation TIMEOUT 300
                        ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 # L/20 (measured 2.6% and 2.8% worst over the tabulated times; 1.6% and 1.0% at L/40). 4% keeps
 # a margin over round-off and platform differences; without the wall's own stress the wall drags
 # with half the shear and the profile is off by far more.
-sph_accuracy_test(poiseuille "l2_worst<=0.04 series_vs_table<=1e-5"
+sph_accuracy_test(poiseuille poiseuille "l2_worst<=0.04 series_vs_table<=1e-5"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
-sph_accuracy_test(couette "l2_worst<=0.04"
+sph_accuracy_test(couette couette "l2_worst<=0.04"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
 # H/10: pressure L2 1.6% below the top two layers, Linf 2.8%: particle-scale pressure noise (the
 # mean over depth bands is within 0.5% of rho g depth); 2.5% and 5% allow for it. No fluid
 # particle may be outside the tank in any frame.
-sph_accuracy_test(hydrostatic "pressure_l2<=0.025 pressure_linf<=0.05 particles_crossing_wall<=0"
+sph_accuracy_test(hydrostatic hydrostatic "pressure_l2<=0.025 pressure_linf<=0.05 particles_crossing_wall<=0"
+  --set numerics.spacing=0.01 --set fluid.0.min=[0.005,0.005] --set fluid.0.max=[0.195,0.105])
+# With delta-SPH density diffusion (delta = 0.1) the noise goes: 0.56% L2, 0.54% Linf at H/10
+# (0.71% at H/40); 1% is issue 3's floor, which the plain scheme misses (above).
+sph_accuracy_test(hydrostatic_diffusion hydrostatic "pressure_l2<=0.01 pressure_linf<=0.02 particles_crossing_wall<=0"
+  --set physics.density_diffusion=0.1
   --set numerics.spacing=0.01 --set fluid.0.min=[0.005,0.005] --set fluid.0.max=[0.195,0.105])
 # a/20 to T = 3: 6.7% RMS against Martin & Moyce (their two column sizes differ by about 5%
 # from each other; SPH without a gate runs a little ahead). 15% catches a front that is wrong.
-sph_accuracy_test(dam_break "front_rms_martin_moyce<=0.15 front_rms_koshizuka_oka<=0.15"
+sph_accuracy_test(dam_break dam_break "front_rms_martin_moyce<=0.15 front_rms_koshizuka_oka<=0.15"
   --set numerics.spacing=0.005 --set fluid.0.min=[0.0025,0.0025] --set fluid.0.max=[0.0975,0.1975])
 # R/20 at the case's h/dx = 1.6: both semi-axes within 0.2% of the ODE, area (sum m/rho) within
 # 0.13%. 2% is the issue's floor; at h/dx = 1.3 the compressed semi-axis is 6% long and fails.
-sph_accuracy_test(elliptical_drop "a_error<=0.02 b_error<=0.02 area_change<=0.005"
+sph_accuracy_test(elliptical_drop elliptical_drop "a_error<=0.02 b_error<=0.02 area_change<=0.005"
   --set numerics.spacing=0.05)
