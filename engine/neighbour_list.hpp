@@ -44,7 +44,7 @@ class NeighbourList {
 
  private:
   /// One thread's storage: blocks of indices, filled in order, reused by the next build.
-  struct Blocks {
+  struct alignas(64) Blocks {  // one cache line each: every thread writes its own per particle
     std::vector<std::vector<std::int32_t>> blocks;
     std::size_t current = 0, used = 0;  ///< block being filled, entries used in it
     std::size_t start = 0;              ///< where the particle being collected starts in it
