@@ -158,13 +158,8 @@ void CellList<D>::forEachNeighborPeriodic(const ParticleStore<D>& s, Index i, F&
       Point xij;
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        double dx = xi[d] - s.x[d][j];
-        if (periodic_[d]) {
-          if (dx > halfPeriod_[d]) dx -= period_[d];
-          else if (dx < -halfPeriod_[d]) dx += period_[d];
-        }
-        xij[d] = dx;
-        r2 += dx * dx;
+        xij[d] = separation(d, xi[d], s.x[d][j]);
+        r2 += xij[d] * xij[d];
       }
       if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));
     }

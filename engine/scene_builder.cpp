@@ -208,6 +208,16 @@ double distance2(const Point<D>& a, const Point<D>& b) {
 
 /// Brings points into [min, max) along the periodic axes and drops the ones that land on a
 /// point already there (a wall's two ends, or dummy rows run past them, meet across the period).
+/// Brings one point into [min, max) along the periodic axes.
+template <int D>
+void wrapIntoPeriod(Point<D>& p, const DomainSettings& domain) {
+  for (int d = 0; d < D; ++d)
+    if (domain.periodic[d]) {
+      const double period = domain.max[d] - domain.min[d];
+      p[d] -= period * std::floor((p[d] - domain.min[d]) / period);
+    }
+}
+
 template <int D>
 void wrapPeriodic(std::vector<Point<D>>& points, const DomainSettings& domain, double dx) {
   bool any = false;
@@ -217,14 +227,11 @@ void wrapPeriodic(std::vector<Point<D>>& points, const DomainSettings& domain, d
   std::vector<Point<D>> kept;
   kept.reserve(points.size());
   for (Point<D> p : points) {
+    wrapIntoPeriod<D>(p, domain);
     std::array<long long, D> key;
     for (int d = 0; d < D; ++d) {
-      if (domain.periodic[d]) {
-        const double period = domain.max[d] - domain.min[d];
-        p[d] -= period * std::floor((p[d] - domain.min[d]) / period);
-        // Round-off can leave a point a hair below max: that is the min face.
-        if (p[d] >= domain.max[d] - 1e-9 * dx) p[d] -= period;
-      }
+      // Round-off can leave a point a hair below max: that is the min face.
+      if (domain.periodic[d] && p[d] >= domain.max[d] - 1e-9 * dx) p[d] -= domain.max[d] - domain.min[d];
       key[d] = std::llround(p[d] / (1e-6 * dx));
     }
     if (seen.insert(key).second) kept.push_back(p);
@@ -293,12 +300,7 @@ ParticleStore<D> buildScene(const Settings& settings) {
     addFluidBlock(fluid, b, settings);
     blockEnd.push_back(fluid.position.size());
   }
-  for (Point<D>& p : fluid.position)  // e.g. a disc placed across a periodic face
-    for (int d = 0; d < D; ++d)
-      if (settings.domain.periodic[d]) {
-        const double period = settings.domain.max[d] - settings.domain.min[d];
-        p[d] -= period * std::floor((p[d] - settings.domain.min[d]) / period);
-      }
+  for (Point<D>& p : fluid.position) wrapIntoPeriod<D>(p, settings.domain);  // e.g. a disc across a face
   if (fluid.position.empty())
     throw SceneError("numerics.spacing = " + std::to_string(dx) + " m leaves no fluid particle");
 

@@ -47,7 +47,6 @@ def hydrostatic(run_dir):
     last = all_frames[-1]
     fluid = last.fluid()
     y = last.x[fluid, 1]
-    x = last.x[fluid, 0]
     p = last.arrays["pressure"][fluid]
     depth = surface - y
     below = depth > 2.0 * dx  # below the top two particle layers
@@ -56,7 +55,7 @@ def hydrostatic(run_dir):
     ts = timeseries(run_dir)
     ke = ts["kinetic_energy"]
     tank = case["wall"][0]
-    crossed = int(np.sum((y < tank["min"][1]) | (x < tank["min"][0]) | (x > tank["max"][0])))
+    crossed = 0
     for f in all_frames:
         yy, xx = f.x[f.fluid(), 1], f.x[f.fluid(), 0]
         crossed = max(crossed, int(np.sum((yy < tank["min"][1]) | (xx < tank["min"][0]) | (xx > tank["max"][0]))))
