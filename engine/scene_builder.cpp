@@ -92,7 +92,8 @@ void addFluidBlock(FluidPoints<D>& out, const FluidBlock& b, const Settings& set
       hi[d] = k;
     }
   }
-  const double keep2 = std::pow(b.radius_m + 0.25 * dx, 2);
+  // The tiny relative slack keeps nodes that lie on r = R exactly (R a multiple of dx) against round-off.
+  const double keep2 = std::pow(b.radius_m + b.radiusMargin * dx, 2) * (1.0 + 1e-12);
   std::array<long, D> k = lo;
   while (true) {
     Point<D> pos;

@@ -84,7 +84,7 @@ struct FluidBlock {
   Shape shape = Shape::Box;
   Vec3 min = {0, 0, 0}, max = {0, 0, 0};  ///< Box corners
   Vec3 centre = {0, 0, 0};                ///< Ball centre (a lattice node sits here)
-  double radius_m = 0.0;                  ///< Ball radius; nodes with r <= R + dx/4 are kept
+  double radius_m = 0.0;                  ///< Ball radius; nodes with r <= R + radiusMargin dx are kept
   Vec3 velocity_ms = {0, 0, 0};           ///< initial velocity at the block's centre
   /// Taylor-Green vortex (2D box, period = the box's x width L, amplitude U, x from box.min):
   ///   u = -U cos(kx) sin(ky), v = U sin(kx) cos(ky), p = -rho0 U^2/4 (cos 2kx + cos 2ky), k = 2 pi/L
@@ -99,6 +99,11 @@ struct FluidBlock {
   /// strained uniformly the transport velocity's background-pressure term vanishes by symmetry, so
   /// a perfect lattice is not regularised until round-off grows; a little disorder lets it act.
   double positionJitter = 0.0;
+  /// Disc or sphere: lattice nodes with r <= radius + radiusMargin dx are kept (dx units). 0.25 gives
+  /// the paper's 7957-particle disc at 0.2 mm, whose area N dx^2 is 1.3% above pi R^2 (2.3% at 0.4 mm,
+  /// 3.7% at 0.8 mm: an error of first order in dx). 0 keeps r <= R: N dx^2 within 0.4% of the
+  /// shape's area at every spacing measured (engine/scene_builder.cpp).
+  double radiusMargin = 0.25;
   /// Initial velocity gradient (1/s), row a = dv_a/dx_b: v(x) = velocity + G (x - centre), with
   /// the centre of a box at its middle. Zero for a uniform velocity.
   std::array<Vec3, 3> velocityGradient_1s = {};

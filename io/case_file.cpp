@@ -746,7 +746,8 @@ class CaseValidator {
     } else if (kind) {
       const bool disc = *kind == Kind::Disc;
       keys = ShapeKeys{disc ? "disc" : "sphere",
-                       {"shape", "centre", "radius", "velocity", "velocity_gradient", "position_jitter"}};
+                       {"shape", "centre", "radius", "radius_margin", "velocity", "velocity_gradient",
+                        "position_jitter"}};
       bool dimOk = true;
       if (dim_ && disc && *dim_ != 2) {
         r.fail("shape", "",
@@ -762,6 +763,8 @@ class CaseValidator {
       const auto radius = r.number("radius", "m", Need::Required, kPositive);
       if (c) b.centre = *c;
       if (radius) b.radius_m = *radius;
+      // Within half a spacing either way: beyond it the cut moves past a whole ring of nodes.
+      b.radiusMargin = r.number("radius_margin", "spacings", Need::Optional, inClosedRange(-0.5, 0.5)).value_or(0.25);
       if (c && radius && dimOk && dim_) {
         geometryOk = true;
         for (int a = 0; a < *dim_; ++a) {
@@ -770,7 +773,7 @@ class CaseValidator {
         }
       }
     }
-    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "velocity", "velocity_gradient",
+    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "radius_margin", "velocity", "velocity_gradient",
                           "taylor_green_amplitude", "hydrostatic", "position_jitter"},
                       keys);
     r.reportUnknown();

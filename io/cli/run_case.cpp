@@ -42,6 +42,24 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
   const double dt = sim.nextStep();
   fmt::print(out, "case {} ({}): {}D, {} fluid + {} wall + {} dummy = {} particles\n", c.name,
              c.sourceName, D, s.nFluid, s.nWall, s.nDummy, s.size());
+  {
+    // The lattice only approximates a curved shape: say by how much (a disc's area error is of
+    // first order in dx with the default radius_margin; cases/README.md).
+    double sampled = 0.0, shapes = 0.0;
+    for (Eigen::Index i = 0; i < s.nFluid; ++i) sampled += s.m[i] / s.rho[i];
+    for (const FluidBlock& b : st.fluids) {
+      if (b.shape == FluidBlock::Shape::Ball) {
+        shapes += D == 2 ? M_PI * b.radius_m * b.radius_m : 4.0 / 3.0 * M_PI * std::pow(b.radius_m, 3);
+      } else {
+        double v = 1.0;
+        for (int a = 0; a < D; ++a) v *= b.max[a] - b.min[a];
+        shapes += v;
+      }
+    }
+    if (shapes > 0.0)
+      fmt::print(out, "  fluid {}: {:.6g} m^{} (sum of m/rho) against {:.6g} m^{} in the blocks' shapes ({:+.2f}%)\n",
+                 D == 2 ? "area" : "volume", sampled, D, shapes, D, 100.0 * (sampled / shapes - 1.0));
+  }
   fmt::print(out, "  dx = {:.4g} m, h = {:.4g} m (h/dx = {}), kernel {}, c0 = {} m/s, eta = {} Pa s\n",
              st.numerics.spacing_m, sim.smoothingLength(), st.numerics.smoothingRatio,
              st.numerics.kernel == KernelType::CubicSpline ? "cubic_spline" : "wendland_c2",

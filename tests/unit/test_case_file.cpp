@@ -564,3 +564,11 @@ TEST(CaseFileErrors, TransportVelocityKeys) {
   const auto jitter = errorOf(edited(kDrop, "velocity = [0.0, -1.0]", "velocity = [0.0, -1.0]\nposition_jitter = 0.5"));
   EXPECT_TRUE(hasProblem(jitter, {"fluid[0].position_jitter = 0.5: must be in [0.0, 0.25]"}));
 }
+
+TEST(CaseFileErrors, RadiusMargin) {
+  const auto wide = errorOf(edited(kDrop, "velocity = [0.0, -1.0]", "velocity = [0.0, -1.0]\nradius_margin = 0.6"));
+  EXPECT_TRUE(hasProblem(wide, {"fluid[0].radius_margin = 0.6 spacings: must be in [-0.5, 0.5]"}));
+  const CaseFile ok = parseCase(edited(kDrop, "velocity = [0.0, -1.0]", "velocity = [0.0, -1.0]\nradius_margin = 0.0"), "drop.toml");
+  EXPECT_EQ(ok.settings.fluids[0].radiusMargin, 0.0);
+  EXPECT_EQ(parseCase(kDrop, "drop.toml").settings.fluids[0].radiusMargin, 0.25);  // the paper's 7957
+}

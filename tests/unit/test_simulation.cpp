@@ -42,6 +42,25 @@ TEST(Scene, DropHasThePaperParticleCount) {
   }
 }
 
+
+// The default cut (R + dx/4) over-fills the disc by an amount of first order in dx; radius_margin = 0
+// keeps r <= R, whose lattice area N dx^2 is the disc's to within the Gauss-circle remainder
+// (measured <= 0.4% here). The windows fail if the cut moves by a tenth of a spacing either way.
+TEST(Scene, DiscAreaFollowsTheRadiusMargin) {
+  const double R = 0.01;
+  const double discArea = M_PI * R * R;
+  const double spacings[] = {8e-4, 4e-4, 2e-4, 1e-4};
+  const double overfill[] = {0.0369, 0.0232, 0.0131, 0.0056};  // default cut, N dx^2 / (pi R^2) - 1
+  for (int k = 0; k < 4; ++k) {
+    const double dx = spacings[k];
+    Settings st = scenes::dropImpact(dx);
+    const double quarter = buildScene<2>(st).nFluid * dx * dx / discArea - 1.0;
+    EXPECT_NEAR(quarter, overfill[k], 0.0005) << "dx = " << dx;
+    st.fluids[0].radiusMargin = 0.0;
+    const double exact = buildScene<2>(st).nFluid * dx * dx / discArea - 1.0;
+    EXPECT_LT(std::abs(exact), 0.004) << "dx = " << dx;
+  }
+}
 TEST(Scene, OpenTopBoxHasNoWallOnTop) {
   Settings st = scenes::freeBlock2d(0.01, 0.0, 0.0);
   WallSpec box;
