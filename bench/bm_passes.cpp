@@ -1,5 +1,6 @@
 // One benchmark per pass: BM_EquationOfState, BM_WallPressure, BM_VelocityGradient,
-// BM_Continuity, BM_Momentum, BM_Energy; and BM_Hydro, the fused sweep the engine runs.
+// BM_Continuity, BM_Momentum, BM_Energy, BM_ParticleShifting; and BM_Hydro, the fused sweep the
+// engine runs.
 //
 // The engine computes continuity, momentum and energy in one neighbour sweep (hydro.hpp) because
 // finding the pairs costs more than any one sum. BM_Continuity / BM_Momentum / BM_Energy time that
@@ -18,6 +19,7 @@
 #include "bench/bench_args.hpp"
 #include "bench/bench_scenes.hpp"
 #include "engine/passes/hydro.hpp"
+#include "engine/passes/particle_shifting.hpp"
 
 using namespace sph;
 using namespace sph::bench;
@@ -144,6 +146,28 @@ void BM_Momentum_NaiveAoS(benchmark::State& state) {
   pairCounters(state, sc);
 }
 
+/// Particle shifting (numerics.particle_shifting, off in the paper's method) on a copy of the scene
+/// moving at 0.1 m/s, with a step so small (1e-12 s) that the particles stay where the neighbour
+/// list was built. kCellScan: over the cell list's visitor, as a case without the stress pass does.
+template <int D, bool kCellScan>
+void shiftingBench(benchmark::State& state) {
+  useThreads(state);
+  PassScene<D>& sc = passScene<D>(state.range(0));
+  ParticleStore<D> s = sc.store;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v[0][i] = 0.1;
+  ParticleShifting<D> shifting(4.0, sc.settings.numerics.spacing_m);
+  for (auto _ : state) {
+    if constexpr (kCellScan)
+      shifting.apply(s, *sc.cells, sc.kernel, 1e-12);
+    else
+      shifting.apply(s, sc.neighbours, sc.kernel, 1e-12);
+    benchmark::ClobberMemory();
+  }
+  pairCounters(state, sc);
+}
+template <int D> void BM_ParticleShifting(benchmark::State& s) { shiftingBench<D, false>(s); }
+template <int D> void BM_ParticleShifting_CellScan(benchmark::State& s) { shiftingBench<D, true>(s); }
+
 void all(benchmark::internal::Benchmark* b) { sizesAndThreads(b); }
 
 }  // namespace
@@ -172,3 +196,7 @@ BENCHMARK(BM_Momentum_Shuffled<2>)->Name("BM_Momentum_Shuffled/2d")->Apply(all);
 BENCHMARK(BM_Momentum_Shuffled<3>)->Name("BM_Momentum_Shuffled/3d")->Apply(all);
 BENCHMARK(BM_Momentum_NaiveAoS<2>)->Name("BM_Momentum_NaiveAoS/2d")->Apply(all);
 BENCHMARK(BM_Momentum_NaiveAoS<3>)->Name("BM_Momentum_NaiveAoS/3d")->Apply(all);
+BENCHMARK(BM_ParticleShifting<2>)->Name("BM_ParticleShifting/2d")->Apply(all);
+BENCHMARK(BM_ParticleShifting<3>)->Name("BM_ParticleShifting/3d")->Apply(all);
+BENCHMARK(BM_ParticleShifting_CellScan<2>)->Name("BM_ParticleShifting_CellScan/2d")->Apply(all);
+BENCHMARK(BM_ParticleShifting_CellScan<3>)->Name("BM_ParticleShifting_CellScan/3d")->Apply(all);

@@ -26,11 +26,17 @@
 /// Scratch arrays live here, allocated only when a case uses the option.
 #include <Eigen/Core>
 #include <algorithm>
+#include <omp.h>
+
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/neighbour_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
@@ -54,6 +60,7 @@ class ParticleShifting {
     resize(n);
     const double wDx = kernel.W(dx_);
     double uMax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : uMax2) if (n >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < n; ++i) {
       double u2 = 0.0;
       for (int d = 0; d < D; ++d) u2 += s.v[d][i] * s.v[d][i];
@@ -61,58 +68,89 @@ class ParticleShifting {
     }
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
     if (scale == 0.0) return;
+    const bool parallel = n >= kMinParallelNeighbour;
 
-    // Sweep 1: concentration gradient and div r of each fluid particle.
-#pragma omp parallel for schedule(static) if (n >= kMinParallelNeighbour)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      std::array<double, D> g{};
-      double divR = 0.0;
-      cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-        const double V = s.m[j] / s.rhoPred[j];  // walls carry theirs in rhoPred only
-        const double gf = kernel.gradFactor(r) * V;
-        const double ratio = kernel.W(r) / wDx;
-        const double ratio2 = ratio * ratio;
-        const double tensile = 1.0 + kTensileR * ratio2 * ratio2;
-        double xg = 0.0;
-        for (int d = 0; d < D; ++d) {
-          g[d] += tensile * gf * x_ij[d];
-          xg += x_ij[d] * x_ij[d];
+    // Sweep 1: concentration gradient and div r of each fluid particle. Over the neighbour list
+    // the pair terms of a block are computed in SIMD lanes, then added in pair order (as in
+    // velocity_gradient.hpp), so the sums are those of the visitor.
+#pragma omp parallel if (parallel)
+    {
+      const auto [begin, end] = sweepRange(cells, s, omp_get_thread_num(), omp_get_num_threads());
+      for (Eigen::Index i = begin; i < end; ++i) {
+        std::array<double, D> g{};
+        double divR = 0.0;
+        if constexpr (std::is_same_v<Neighbours, NeighbourList<D>>) {
+          constexpr int B = PairBlock<D>::kSize;
+          PairBlock<D> block;
+          alignas(64) double tg[B], rg[B];
+          for (auto pairs = cells.cursor(i); cells.nextBlock(s, i, pairs, block);) {
+            const int m = block.size;
+#pragma GCC ivdep
+            for (int q = 0; q < m; ++q) {
+              const PairTerms t = pairTerms(s, block.j[q], block.r[q], kernel, wDx, xSquared(block, q));
+              tg[q] = t.tensileGrad;
+              rg[q] = t.radialGrad;
+            }
+            for (int q = 0; q < m; ++q) {
+              for (int d = 0; d < D; ++d) g[d] += tg[q] * block.x_ij[d][q];
+              divR -= rg[q];
+            }
+          }
+        } else {
+          cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+            double xg = 0.0;
+            for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
+            const PairTerms t = pairTerms(s, j, r, kernel, wDx, xg);
+            for (int d = 0; d < D; ++d) g[d] += t.tensileGrad * x_ij[d];
+            divR -= t.radialGrad;
+          });
         }
-        divR -= xg * gf;
+        for (int d = 0; d < D; ++d) gradC_[d][i] = g[d];
+        divR_[i] = divR / D;
+        nearSurface_[i] = 0;
+      }
+    }
+
+    // Which particles are at a free surface or within the kernel support of one: only they need
+    // the surface's direction (sweep 2). Marked from the surface particles, the fewer, so that
+    // the bulk's particles need not scan their neighbours a second time. (The pair lists are
+    // symmetric, so this is the set the gather would find.)
+#pragma omp parallel for schedule(static) if (parallel)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (divR_[i] >= kSurfaceDivR) continue;
+      std::atomic_ref<std::uint8_t>(nearSurface_[i]).store(1, std::memory_order_relaxed);
+      cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double) {
+        if (j < n) std::atomic_ref<std::uint8_t>(nearSurface_[j]).store(1, std::memory_order_relaxed);
       });
-      for (int d = 0; d < D; ++d) gradC_[d][i] = g[d];
-      divR_[i] = divR / D;
     }
 
     // Sweep 2: each particle's shift, tangential near a surface. Written to shift_ first: the
     // sweep reads its neighbours' positions, which must not move under it.
-#pragma omp parallel for schedule(static) if (n >= kMinParallelNeighbour)
+#pragma omp parallel for schedule(static) if (parallel)
     for (Eigen::Index i = 0; i < n; ++i) {
       std::array<double, D> dr{};
       if (divR_[i] >= kSplashDivR) {
-        // The surface's inward direction here: the kernel-weighted grad C of the surface
-        // particles around (itself included). Not i's own grad C alone: dr is parallel to it, so
-        // projecting on it would leave nothing.
-        std::array<double, D> inward{};
-        bool nearSurface = divR_[i] < kSurfaceDivR;
-        if (nearSurface)
-          for (int d = 0; d < D; ++d) inward[d] = kernel.W(0.0) * gradC_[d][i];
-        cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-          if (j >= n || divR_[j] >= kSurfaceDivR) return;
-          nearSurface = true;
-          const double W = kernel.W(r);
-          for (int d = 0; d < D; ++d) inward[d] += W * gradC_[d][j];
-        });
-        double in2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          dr[d] = -scale * gradC_[d][i];
-          in2 += inward[d] * inward[d];
-        }
-        if (nearSurface && in2 > 0.0) {
-          double out = 0.0;  // dr . n |inward|, n = -inward / |inward| the outward normal
-          for (int d = 0; d < D; ++d) out -= dr[d] * inward[d];
-          if (out > 0.0)  // the outward part would inflate the surface; inward is harmless
-            for (int d = 0; d < D; ++d) dr[d] += out * inward[d] / in2;
+        for (int d = 0; d < D; ++d) dr[d] = -scale * gradC_[d][i];
+        if (nearSurface_[i]) {
+          // The surface's inward direction here: the kernel-weighted grad C of the surface
+          // particles around (itself included). Not i's own grad C alone: dr is parallel to it, so
+          // projecting on it would leave nothing.
+          std::array<double, D> inward{};
+          if (divR_[i] < kSurfaceDivR)
+            for (int d = 0; d < D; ++d) inward[d] = kernel.W(0.0) * gradC_[d][i];
+          cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
+            if (j >= n || divR_[j] >= kSurfaceDivR) return;
+            const double W = kernel.W(r);
+            for (int d = 0; d < D; ++d) inward[d] += W * gradC_[d][j];
+          });
+          double in2 = 0.0;
+          for (int d = 0; d < D; ++d) in2 += inward[d] * inward[d];
+          if (in2 > 0.0) {
+            double out = 0.0;  // dr . n |inward|, n = -inward / |inward| the outward normal
+            for (int d = 0; d < D; ++d) out -= dr[d] * inward[d];
+            if (out > 0.0)  // the outward part would inflate the surface; inward is harmless
+              for (int d = 0; d < D; ++d) dr[d] += out * inward[d] / in2;
+          }
         }
         double len2 = 0.0;
         for (int d = 0; d < D; ++d) len2 += dr[d] * dr[d];
@@ -124,22 +162,44 @@ class ParticleShifting {
       }
       for (int d = 0; d < D; ++d) shift_[d][i] = dr[d];
     }
-    for (int d = 0; d < D; ++d) s.x[d].head(n) += shift_[d].head(n);
+#pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) s.x[d][i] += shift_[d][i];
   }
 
  private:
+  /// One pair's terms of sweep 1: (1 + R (W/W(dx))^4) V_j dW/dr / r, and |x_ij|^2 V_j dW/dr / r.
+  struct PairTerms {
+    double tensileGrad, radialGrad;
+  };
+  template <class Kernel>
+  static PairTerms pairTerms(const ParticleStore<D>& s, Eigen::Index j, double r, const Kernel& kernel,
+                             double wDx, double xSquared) {
+    const double gf = kernel.gradFactor(r) * (s.m[j] / s.rhoPred[j]);  // walls carry theirs in rhoPred only
+    const double ratio = kernel.W(r) / wDx;
+    const double ratio2 = ratio * ratio;
+    return {(1.0 + kTensileR * ratio2 * ratio2) * gf, xSquared * gf};
+  }
+  static double xSquared(const PairBlock<D>& block, int q) {
+    double xg = 0.0;
+    for (int d = 0; d < D; ++d) xg += block.x_ij[d][q] * block.x_ij[d][q];
+    return xg;
+  }
+
   void resize(Eigen::Index n) {
     for (int d = 0; d < D; ++d) {
       if (gradC_[d].size() != n) gradC_[d].resize(n);
       if (shift_[d].size() != n) shift_[d].resize(n);
     }
     if (divR_.size() != n) divR_.resize(n);
+    nearSurface_.resize(static_cast<std::size_t>(n));
   }
 
   double coefficient_;  ///< A
   double dx_;           ///< initial spacing, m
   std::array<Eigen::ArrayXd, D> gradC_, shift_;
   Eigen::ArrayXd divR_;
+  std::vector<std::uint8_t> nearSurface_;  ///< 1: at a free surface or within the support of one
 };
 
 }  // namespace sph

@@ -6,12 +6,14 @@
 //    0.1 dx, every step);
 //  - nothing moves when the fluid is at rest (the shift scales with U_max dt).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "engine/cell_list.hpp"
+#include "engine/neighbour_list.hpp"
 #include "engine/passes/particle_shifting.hpp"
 #include "engine/scene_builder.hpp"
 #include "kernels/cubic_spline.hpp"
@@ -131,4 +133,55 @@ TEST(ParticleShifting, FluidAtRestDoesNotMove) {
   b.cells.build(b.s);
   b.shifting.apply(b.s, b.cells, b.kernel, 1e-4);
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i) EXPECT_EQ(b.s.x[0][i], before.x[0][i]);
+}
+
+// The pass over the step's neighbour list (SIMD blocks in sweep 1, the near-surface particles
+// marked from the surface ones) must move every particle exactly as the cell list's visitor does,
+// on one thread and on two, in a block big enough (4900 particles) for the parallel path. A
+// disordered start and a velocity field, so that grad C, the surface projection and the cap all act.
+TEST(ParticleShifting, NeighbourListMovesAsTheCellList) {
+  constexpr int side = 70;
+  Settings st;
+  st.numerics.spacing_m = kDx;
+  FluidBlock b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {side * kDx, side * kDx, 0.0};
+  b.positionJitter = 0.2;
+  st.fluids.push_back(b);
+  ParticleStore<2> start = buildScene<2>(st);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> speed(0.0, 0.5);
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) {
+    start.rho[i] = start.rhoPred[i] = kRho0;
+    for (int d = 0; d < 2; ++d) start.v[d][i] = speed(rng);
+  }
+  ASSERT_GE(start.nFluid, kMinParallelNeighbour);
+  const kernels::CubicSpline<2> kernel{1.5 * kDx};
+  const double dt = 2e-4;  // U_max dt ~ 0.4 dx: the 0.1 dx cap binds for some particles
+  auto shifted = [&](bool list, int threads) {
+    ParticleStore<2> s = start;
+    CellList<2> cells{{-0.01, -0.01}, {0.08, 0.08}, 3.0 * kDx};
+    cells.build(s);
+    NeighbourList<2> neighbours;
+    neighbours.build(s, cells);
+    ParticleShifting<2> shifting{4.0, kDx};
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    if (list)
+      shifting.apply(s, neighbours, kernel, dt);
+    else
+      shifting.apply(s, cells, kernel, dt);
+    omp_set_num_threads(before);
+    return s;
+  };
+  const ParticleStore<2> reference = shifted(false, 1);
+  double moved = 0.0;
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) moved = std::max(moved, std::abs(reference.x[0][i] - start.x[0][i]));
+  EXPECT_GT(moved, 0.05 * kDx);  // the shifts are not trivially zero
+  for (const auto& [list, threads] : {std::pair{true, 1}, std::pair{true, 2}, std::pair{false, 2}}) {
+    const ParticleStore<2> s = shifted(list, threads);
+    for (Eigen::Index i = 0; i < start.nFluid; ++i)
+      for (int d = 0; d < 2; ++d)
+        ASSERT_EQ(s.x[d][i], reference.x[d][i]) << "list " << list << ", " << threads << " threads, particle " << i;
+  }
 }
