@@ -17,6 +17,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   s.densityDiffusion = settings.physics.densityDiffusion > 0.0;
   s.particleShifting = settings.numerics.particleShifting > 0.0;
   s.transportVelocity = settings.numerics.transportVelocity;
+  s.wallSlip = s.walls && s.stress && settings.physics.slipLength_m > 0.0;
   return s;
 }
 
@@ -33,6 +34,7 @@ std::vector<std::string> Scheme::passes() const {
   if (particleShifting) p.push_back("particle_shifting");  // on the previous step's cell list
   p.insert(p.end(), {"cell_list", "equation_of_state"});
   if (walls) p.push_back("wall_pressure");
+  if (wallSlip) p.push_back("wall_slip");
   if (stress || transportVelocity) p.push_back("neighbour_list");  // the fluid sweeps share it
   if (stress) p.push_back(gradientCorrection ? "velocity_gradient(corrected)" : "velocity_gradient");
   if (stress && walls) p.push_back("wall_stress");

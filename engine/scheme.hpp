@@ -21,6 +21,7 @@ struct Scheme {
   bool densityDiffusion = false;     ///< delta-SPH term in continuity (delta > 0)
   bool particleShifting = false;     ///< shifting pass at the start of each step (A > 0)
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
+  bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
 
   /// Pass names in the order they run each step.
   std::vector<std::string> passes() const;

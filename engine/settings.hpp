@@ -34,6 +34,7 @@ struct PhysicsSettings {
   double avBeta = 0.0;                ///< Monaghan artificial viscosity beta
   Vec3 gravity_ms2 = {0.0, 0.0, 0.0}; ///< body acceleration
   bool clampWallPressure = false;     ///< p_w >= 0 on wall particles
+  double slipLength_m = 0.0;         ///< Navier slip length at the walls (passes/wall_slip.hpp); 0 = no-slip, the paper's
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
   double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
 };

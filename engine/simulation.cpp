@@ -89,6 +89,7 @@ template <int D>
 template <class Kernel>
 void Simulation<D>::choosePasses(const Kernel& kernel) {
   chooseForces(kernel);
+  if (scheme_.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
   if (scheme_.particleShifting) {
     shifting_.emplace(settings_.numerics.particleShifting, settings_.numerics.spacing_m);
     // The step's neighbour list when there is one: it is still the one built on these positions.
@@ -153,6 +154,10 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   if (scheme_.walls) {
     ScopedTimer t(times_.wallPressure);
     wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure);
+  }
+  if (scheme_.wallSlip) {  // before the sweeps that read the walls' velocities
+    ScopedTimer t(times_.wallSlip);
+    wallSlip_->apply(store_, *cells_, kernel);
   }
   if constexpr (kStress) {
     ScopedTimer t(times_.velocityGradient);

@@ -20,6 +20,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/passes/particle_shifting.hpp"
+#include "engine/passes/wall_slip.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/scheme.hpp"
 #include "engine/settings.hpp"
@@ -42,7 +43,7 @@ class DomainExitError : public std::runtime_error {
 /// Seconds spent in each pass so far (wall clock).
 struct PassTimes {
   double cellList = 0, neighbourList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
-         wallVelocity = 0, hydro = 0, integrate = 0, shifting = 0, transport = 0;  ///< hydro: continuity + momentum + energy;
+         wallVelocity = 0, hydro = 0, integrate = 0, shifting = 0, transport = 0, wallSlip = 0;  ///< hydro: continuity + momentum + energy;
                                                                                   ///< transport: the transport-velocity passes
 };
 
@@ -109,6 +110,8 @@ class Simulation {
   /// Particle shifting (numerics.particle_shifting > 0), with the kernel bound in; empty when off.
   std::function<void(Simulation&, double)> shift_;
   std::optional<ParticleShifting<D>> shifting_;
+  /// Navier slip at the walls (boundary.slip_length > 0); empty when off.
+  std::optional<WallSlip<D>> wallSlip_;
   template <class Terms, class Kernel, class Visc, class Laplacian, class Diffusion>
   void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian, const Diffusion& diffusion);
   template <class Kernel>

@@ -424,11 +424,27 @@ class CaseValidator {
     readHealth(section(r, "health"));
     readFluids(r);
     readWalls(r);
+    checkSlipLength();
     r.reportUnknown();
   }
 
  private:
   Settings& settings() { return out_.settings; }
+
+  /// A slip length needs what it acts through: walls, and the stress-tensor viscosity whose wall
+  /// stress it sets (passes/wall_slip.hpp).
+  void checkSlipLength() {
+    const PhysicsSettings& p = settings().physics;
+    if (p.slipLength_m <= 0.0) return;
+    const std::string key = fmt::format("boundary.slip_length = {} m", plain(p.slipLength_m));
+    if (settings().walls.empty())
+      problems_.push_back(fmt::format("{}: the case has no [[wall]] to slip on", key));
+    else if (p.viscosity_Pas <= 0.0)
+      problems_.push_back(fmt::format("{}: needs physics.viscosity > 0 (an inviscid fluid slips anyway)", key));
+    else if (p.viscousForm != ViscousForm::StressTensor)
+      problems_.push_back(fmt::format("{}: needs physics.viscous_form = \"stress_tensor\" (the slip sets the "
+                                      "walls' stress, which the laplacian form does not use)", key));
+  }
 
   /// A top-level section; an absent or broken one reads as empty so its keys still get checked.
   const toml::table& section(TableReader& root, std::string_view name) {
@@ -664,6 +680,7 @@ class CaseValidator {
   void readBoundary(const toml::table& t) {
     TableReader r(t, "boundary", problems_);
     settings().physics.clampWallPressure = r.boolean("clamp_negative_pressure").value_or(false);
+    if (auto v = r.number("slip_length", "m", Need::Optional, kNonNegative)) settings().physics.slipLength_m = *v;
     r.reportUnknown();
   }
 

@@ -351,6 +351,7 @@ void RunLoop<D>::printSummary(int exitCode, double wall) const {
               pt.cellList, pt.neighbourList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
               pt.wallVelocity, pt.hydro, pt.integrate, pt.shifting);
   if (sim_.scheme().transportVelocity) std::printf(", transport %.2f", pt.transport);
+  if (sim_.scheme().wallSlip) std::printf(", wall_slip %.2f", pt.wallSlip);
   std::printf("\n");
   if (pr_.dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", pr_.dropped);
 }

@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 scripts/accuracy/measure.py CASE RUN_DIR [--check METRIC<=TOL|METRIC>=TOL ...] [--json]
 
-CASE is one of: hydrostatic, poiseuille, couette, taylor_green, elliptical_drop, dam_break,
+CASE is one of: hydrostatic, poiseuille, couette, poiseuille_slip, taylor_green, elliptical_drop, dam_break,
 drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
 fails the command (exit 1) when the metric is above (<=) or below (>=) its bound or not finite.
 """
@@ -89,6 +89,26 @@ def startup(run_dir, case_name):
     out["t_end"] = all_frames[-1].time
     del case
     return out
+
+
+def poiseuille_slip(run_dir):
+    """The steady profile of the last frame against F / (2 nu) (y (L - y) + lambda L), the plates
+    at y = 0 and y = L (the case's reference_length) with the case's Navier slip length lambda; and
+    against the no-slip parabola, to show the slip is there."""
+    case = run_case(run_dir)
+    L = case["case"]["reference_length"]
+    F = case["physics"]["gravity"][0]
+    nu = case["physics"]["viscosity"] / case["physics"]["density"]
+    lam = case.get("boundary", {}).get("slip_length", 0.0)
+    last = frames(run_dir)[-1]
+    fluid = last.fluid()
+    y, u = last.x[fluid, 1], last.arrays["velocity"][fluid, 0]
+    return {
+        "l2_steady": l2_relative(u, F / (2.0 * nu) * (y * (L - y) + lam * L)),
+        "l2_against_no_slip": l2_relative(u, F / (2.0 * nu) * y * (L - y)),
+        "slip_length": lam,
+        "t_end": last.time,
+    }
 
 
 def taylor_green(run_dir):
@@ -311,6 +331,7 @@ CASES = {
     "hydrostatic": hydrostatic,
     "poiseuille": lambda d: startup(d, "poiseuille"),
     "couette": lambda d: startup(d, "couette"),
+    "poiseuille_slip": poiseuille_slip,
     "taylor_green": taylor_green,
     "elliptical_drop": elliptical_drop,
     "dam_break": dam_break,

@@ -572,3 +572,16 @@ TEST(CaseFileErrors, RadiusMargin) {
   EXPECT_EQ(ok.settings.fluids[0].radiusMargin, 0.0);
   EXPECT_EQ(parseCase(kDrop, "drop.toml").settings.fluids[0].radiusMargin, 0.25);  // the paper's 7957
 }
+
+TEST(CaseFileErrors, SlipLength) {
+  const std::string withSlip = edited(kDrop, "interval = 0.002", "interval = 0.002\n\n[boundary]\nslip_length = 1e-4");
+  EXPECT_EQ(parseCase(withSlip, "drop.toml").settings.physics.slipLength_m, 1e-4);
+  const auto negative = errorOf(edited(kDrop, "interval = 0.002", "interval = 0.002\n\n[boundary]\nslip_length = -1e-4"));
+  EXPECT_TRUE(hasProblem(negative, {"boundary.slip_length = -0.0001 m: must be >= 0"}));
+  const std::string noWall = withSlip.substr(0, withSlip.find("[[wall]]"));
+  EXPECT_TRUE(hasProblem(errorOf(noWall), {"boundary.slip_length = 0.0001 m", "no [[wall]] to slip on"}));
+  const auto laplacian = errorOf(edited(withSlip, "viscosity = 4.0", "viscosity = 4.0\nviscous_form = \"laplacian\""));
+  EXPECT_TRUE(hasProblem(laplacian, {"boundary.slip_length = 0.0001 m", "needs physics.viscous_form = \"stress_tensor\""}));
+  const auto inviscid = errorOf(edited(withSlip, "viscosity = 4.0", "viscosity = 0.0"));
+  EXPECT_TRUE(hasProblem(inviscid, {"boundary.slip_length = 0.0001 m", "needs physics.viscosity > 0"}));
+}

@@ -25,6 +25,12 @@ sph_accuracy_test(poiseuille poiseuille "l2_worst<=0.04 series_vs_table<=1e-5"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
 sph_accuracy_test(couette couette "l2_worst<=0.04"
   --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
+# Steady Poiseuille flow with a Navier slip length L/10 (cases/poiseuille_slip.toml), L/20: measured
+# 0.99% L2 against F/(2 nu) (y (L - y) + lambda L) (1.06% with lambda = L/50). The same run without
+# the slip pass is 35% off it (and the slipping profile 53% off the no-slip parabola), so 3% fails
+# a slip that is lost or mis-scaled.
+sph_accuracy_test(poiseuille_slip poiseuille_slip "l2_steady<=0.03"
+  --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3])
 # H/10: pressure L2 1.6% below the top two layers, Linf 2.8%: particle-scale pressure noise (the
 # mean over depth bands is within 0.5% of rho g depth); 2.5% and 5% allow for it. No fluid
 # particle may be outside the tank in any frame.

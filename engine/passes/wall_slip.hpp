@@ -1,0 +1,107 @@
+#pragma once
+/// @file wall_slip.hpp
+/// @brief WallSlip: a Navier slip length lambda at the rigid walls (boundary.slip_length; 0, the
+/// paper's no-slip wall, leaves the pass out).
+///
+/// Why: a contact line moving over a no-slip wall has no mesh-independent solution (the viscous
+/// stress at it diverges; Huh & Scriven 1971). A discretisation slips by an amount set by its own
+/// spacing, so the spreading it computes keeps changing as the spacing falls. A physical slip
+/// length, u_t = lambda du_t/dn at the wall, makes the problem well posed once dx << lambda.
+///
+/// How: each wall particle w takes the fluid's slip velocity u_s (tangential) as its velocity, for
+/// every pass that reads wall velocities (the fluid's velocity gradient, the wall's own stress,
+/// continuity); its dummies take the same. The wall's renormalised one-sided gradient with wall
+/// velocity v_w + u_s (wall_stress.hpp) is
+///   G(u_s) = [k - u_s (x) c] L^-1,  k = sum_f V_f (v_f - v_w) (x) grad_w W,  c = sum_f V_f grad_w W,
+/// so its normal derivative is G n = A - b u_s with A = k L^-1 n and b = c . L^-1 n, and the
+/// Navier condition u_s = lambda P (A - b u_s), P = I - n n, gives
+///   u_s = lambda P A / (1 + lambda b),
+/// which is no-slip for lambda -> 0 and zero wall shear (free slip) for lambda -> infinity. The wall
+/// shear that wallStressPass then finds is eta u_s / lambda. n is the wall's unit normal into the
+/// fluid, from each wall particle to its own dummies (computed once: walls do not move). Where the
+/// fluid is too sparse to trust the gradient (det L below a tenth of a half-space's, as in
+/// wall_stress.hpp) u_s = 0.
+/// Reads x, vPred, m, rhoPred (fluid), v (walls: their surface velocity); writes vPred (wall, dummy).
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+#include "engine/parallel.hpp"
+#include "engine/passes/nearest_wall.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+template <int D>
+class WallSlip {
+ public:
+  explicit WallSlip(double slipLength_m) : lambda_(slipLength_m) {}
+
+  template <class Kernel>
+  void apply(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+    using Mat = Eigen::Matrix<double, D, D>;
+    using Vec = Eigen::Matrix<double, D, 1>;
+    if (normals_.size() != static_cast<std::size_t>(s.nWall)) computeNormals(s);
+    const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
+    const double minDet = 0.1 / (1 << D);
+#pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
+    for (Eigen::Index w = begin; w < end; ++w) {
+      Mat k = Mat::Zero(), L = Mat::Zero();
+      Vec c = Vec::Zero();
+      cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
+        if (f >= nFluid) return;
+        const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
+        for (int a = 0; a < D; ++a) {
+          c(a) += x_wf[a] * g;
+          for (int b = 0; b < D; ++b) {
+            k(a, b) += (s.vPred[a][f] - s.v[a][w]) * x_wf[b] * g;
+            L(a, b) -= x_wf[a] * x_wf[b] * g;  // x_f - x_w = -x_wf
+          }
+        }
+      });
+      Vec slip = Vec::Zero();
+      const Vec& n = normals_[static_cast<std::size_t>(w - begin)];
+      if (L.determinant() > minDet) {
+        const Mat Linv = L.inverse();
+        const Vec A = k * (Linv * n);
+        const double b = c.dot(Linv * n);
+        const Vec tangential = A - n * n.dot(A);
+        const double denominator = 1.0 + lambda_ * b;
+        if (denominator > 0.0) slip = lambda_ * tangential / denominator;
+      }
+      for (int a = 0; a < D; ++a) s.vPred[a][w] = s.v[a][w] + slip(a);
+    }
+    copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+      for (int a = 0; a < D; ++a) s.vPred[a][d] = s.v[a][d] + (s.vPred[a][w] - s.v[a][w]);
+    });
+  }
+
+  double slipLength() const { return lambda_; }
+
+ private:
+  /// Unit normal into the fluid of each wall particle: the mean direction from its dummies to it.
+  void computeNormals(const ParticleStore<D>& s) {
+    using Vec = Eigen::Matrix<double, D, 1>;
+    normals_.assign(static_cast<std::size_t>(s.nWall), Vec::Zero());
+    for (std::size_t k = 0; k < s.nearestWall.size(); ++k) {
+      const Eigen::Index d = s.dummyBegin() + static_cast<Eigen::Index>(k);
+      const Eigen::Index w = s.wallBegin() + s.nearestWall[k];
+      Vec step;
+      for (int a = 0; a < D; ++a) step(a) = s.x[a][w] - s.x[a][d];
+      const double len = step.norm();
+      if (len > 0.0) normals_[static_cast<std::size_t>(s.nearestWall[k])] += step / len;
+    }
+    for (auto& n : normals_) {
+      const double len = n.norm();
+      if (len > 0.0) n /= len;
+    }
+  }
+
+  double lambda_;  ///< slip length (m)
+  std::vector<Eigen::Matrix<double, D, 1>> normals_;
+};
+
+}  // namespace sph
