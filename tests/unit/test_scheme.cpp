@@ -174,3 +174,24 @@ TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
   EXPECT_DOUBLE_EQ(transportBackgroundPressure(st), st.physics.density_kgm3 * st.physics.soundSpeed_ms *
                                                          st.physics.soundSpeed_ms);
 }
+
+// A slip length of zero must be the no-slip wall exactly: the pass run with lambda = 0 gives the
+// same motion as the scheme without it. And the pass is listed only when a slip length is set.
+TEST(Scheme, NoSlipPassEqualsSlipLengthZero) {
+  Settings st = scenes::dropImpact(1e-3);
+  const Scheme off = resolveScheme(st, true);
+  EXPECT_FALSE(off.wallSlip);
+  Scheme on = off;
+  on.wallSlip = true;  // slip length still 0
+  expectSameMotion(run(st, on), run(st, off));
+  st.physics.slipLength_m = 1e-4;
+  const Scheme slip = resolveScheme(st, true);
+  EXPECT_TRUE(slip.wallSlip);
+  const auto passes = slip.passes();
+  EXPECT_NE(std::find(passes.begin(), passes.end(), "wall_slip"), passes.end());
+
+  {
+    const ParticleStore<2> slipping = run(st, slip), sticking = run(scenes::dropImpact(1e-3), off);
+    EXPECT_FALSE((slipping.v[0] == sticking.v[0]).all());  // the slip does reach the fluid
+  }
+}
