@@ -31,6 +31,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/nearest_wall.hpp"
+#include "engine/passes/wall_gradient.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -42,32 +43,20 @@ class WallSlip {
 
   template <class Kernel>
   void apply(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
-    using Mat = Eigen::Matrix<double, D, D>;
     using Vec = Eigen::Matrix<double, D, 1>;
     if (normals_.size() != static_cast<std::size_t>(s.nWall)) computeNormals(s);
-    const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
-    const double minDet = 0.1 / (1 << D);
+    const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
 #pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
     for (Eigen::Index w = begin; w < end; ++w) {
-      Mat k = Mat::Zero(), L = Mat::Zero();
-      Vec c = Vec::Zero();
-      cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-        if (f >= nFluid) return;
-        const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
-        for (int a = 0; a < D; ++a) {
-          c(a) += x_wf[a] * g;
-          for (int b = 0; b < D; ++b) {
-            k(a, b) += (s.vPred[a][f] - s.v[a][w]) * x_wf[b] * g;
-            L(a, b) -= x_wf[a] * x_wf[b] * g;  // x_f - x_w = -x_wf
-          }
-        }
-      });
+      std::array<double, D> vSurface;
+      for (int a = 0; a < D; ++a) vSurface[a] = s.v[a][w];
+      const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, vSurface);
       Vec slip = Vec::Zero();
       const Vec& n = normals_[static_cast<std::size_t>(w - begin)];
-      if (L.determinant() > minDet) {
-        const Mat Linv = L.inverse();
-        const Vec A = k * (Linv * n);
-        const double b = c.dot(Linv * n);
+      if (sums.trusted()) {
+        const Vec LinvN = sums.L.inverse() * n;
+        const Vec A = sums.k * LinvN;
+        const double b = sums.c.dot(LinvN);
         const Vec tangential = A - n * n.dot(A);
         const double denominator = 1.0 + lambda_ * b;
         if (denominator > 0.0) slip = lambda_ * tangential / denominator;

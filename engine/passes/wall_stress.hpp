@@ -18,6 +18,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/nearest_wall.hpp"
+#include "engine/passes/wall_gradient.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -26,24 +27,15 @@ template <int D, class Kernel>
 void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
                     double viscosity_Pas) {
   using Mat = Eigen::Matrix<double, D, D>;
-  const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
-  // A flat wall has L = I/2 (det 2^-D); below a tenth of that the fluid is too sparse to trust.
-  const double minDet = 0.1 / (1 << D);
+  const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
 #pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
   for (Eigen::Index w = begin; w < end; ++w) {
-    Mat k = Mat::Zero(), L = Mat::Zero();
-    cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-      if (f >= nFluid) return;
-      const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) {
-          k(a, b) += (s.vPred[a][f] - s.vPred[a][w]) * x_wf[b] * g;
-          L(a, b) -= x_wf[a] * x_wf[b] * g;        // x_f - x_w = -x_wf
-        }
-    });
+    std::array<double, D> vWall;
+    for (int a = 0; a < D; ++a) vWall[a] = s.vPred[a][w];
+    const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, vWall);
     Mat tau = Mat::Zero();
-    if (L.determinant() > minDet) {
-      const Mat grad = k * L.inverse();
+    if (sums.trusted()) {
+      const Mat grad = sums.k * sums.L.inverse();
       tau = viscosity_Pas * (grad + grad.transpose());
     }
     for (int a = 0; a < D; ++a) s.tau[a][w] = tau(a, a);
