@@ -6,7 +6,9 @@
 /// Why: a contact line moving over a no-slip wall has no mesh-independent solution (the viscous
 /// stress at it diverges; Huh & Scriven 1971). A discretisation slips by an amount set by its own
 /// spacing, so the spreading it computes keeps changing as the spacing falls. A physical slip
-/// length, u_t = lambda du_t/dn at the wall, makes the problem well posed once dx << lambda.
+/// length, u_t = lambda du_t/dn at the wall, removes the singularity once dx << lambda. (On the
+/// paper's drop, lambda = D/50 settles the width at T = 6 but not all of its drift with dx at
+/// T = 3-4: bench/results/accuracy_notes.md.)
 ///
 /// How: each wall particle w takes the fluid's slip velocity u_s (tangential) as its velocity, for
 /// every pass that reads wall velocities (the fluid's velocity gradient, the wall's own stress,
