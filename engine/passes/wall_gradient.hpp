@@ -25,10 +25,13 @@ struct WallGradientSums {
   bool trusted() const { return L.determinant() > kWallMinDet<D>; }
 };
 
-/// The sums for wall particle w, with v_w = vWall (its surface velocity, or that plus a slip).
+/// The sums for wall particle w, with v_w = wallVelocity[.][w]: the store's v (the wall's surface
+/// velocity) or vPred (that plus a slip, where wall_slip.hpp set one).
 template <int D, class Kernel>
 WallGradientSums<D> wallGradientSums(const ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                                     Eigen::Index w, const std::array<double, D>& vWall) {
+                                     Eigen::Index w, const std::array<Eigen::ArrayXd, D>& wallVelocity) {
+  std::array<double, D> vWall;
+  for (int a = 0; a < D; ++a) vWall[a] = wallVelocity[a][w];
   WallGradientSums<D> out;
   const Eigen::Index nFluid = s.nFluid;
   cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {

@@ -50,9 +50,7 @@ class WallSlip {
     const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
 #pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
     for (Eigen::Index w = begin; w < end; ++w) {
-      std::array<double, D> vSurface;
-      for (int a = 0; a < D; ++a) vSurface[a] = s.v[a][w];
-      const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, vSurface);
+      const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.v);
       Vec slip = Vec::Zero();
       const Vec& n = normals_[static_cast<std::size_t>(w - begin)];
       if (sums.trusted()) {

@@ -30,9 +30,7 @@ void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel&
   const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
 #pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
   for (Eigen::Index w = begin; w < end; ++w) {
-    std::array<double, D> vWall;
-    for (int a = 0; a < D; ++a) vWall[a] = s.vPred[a][w];
-    const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, vWall);
+    const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.vPred);
     Mat tau = Mat::Zero();
     if (sums.trusted()) {
       const Mat grad = sums.k * sums.L.inverse();
