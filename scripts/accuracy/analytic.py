@@ -107,3 +107,16 @@ def drop_width():
         T.append(float(row["T"]))
         W.append(w)
     return np.array(T), np.array(W)
+
+
+def drop_width_levels():
+    """(T, W/D at D/64, W/D at D/128) of the VOF reference where both grid levels are given: its own
+    change over its last halving of the grid, to set beside the SPH's."""
+    T, coarse, fine = [], [], []
+    for row in read_table("drop_width_2d_newtonian_vof.csv"):
+        w = float(row["W_over_D_finest"])
+        if not math.isnan(w):
+            T.append(float(row["T"]))
+            coarse.append(float(row["W_over_D_coarser"]))
+            fine.append(w)
+    return np.array(T), np.array(coarse), np.array(fine)
