@@ -20,6 +20,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/passes/pair_force.hpp"
+#include "engine/passes/pair_terms_sum.hpp"
 #include "engine/settings.hpp"
 #include "kernels/density_diffusion.hpp"
 
@@ -90,7 +91,7 @@ struct HydroSums {
   std::array<double, D> acc{};
   double drho = 0.0, work = 0.0;
 
-  void add(const HydroPairTerms<D>& t) {
+  void add(const HydroPairTerms<D>& t, const std::array<double, D>& /*x_ij*/) {
     if constexpr (Terms::momentum)
       for (int d = 0; d < D; ++d) acc[d] += t.force[d];
     if constexpr (Terms::continuity) drho += t.continuity;
@@ -102,53 +103,18 @@ struct HydroSums {
 
 /// The sweep's work for one fluid particle i (its neighbours' sums; writes row i only, so the
 /// particles can be shared among threads in any way without atomics).
-/// Over a NeighbourList the pairs come in blocks: the pair terms of a block are computed in SIMD
-/// lanes (no dependence between pairs), then added in order, so the result is the visitor's.
+/// Over a NeighbourList the pair terms are computed in SIMD lanes, then added in pair order
+/// (pair_terms_sum.hpp), so the result is the visitor's.
 template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian,
           class Diffusion = kernels::NoDensityDiffusion>
 inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const Viscosity& visc, const Laplacian& laplacian,
                           const Vec3& gravity_ms2, Eigen::Index i, const Diffusion& diffusion = {}) {
   const PairSide<D> si = loadSide(s, i);
-  HydroSums<D, Terms, Diffusion> sums;
-  if constexpr (std::is_same_v<Neighbours, NeighbourList<D>>) {
-    constexpr int B = PairBlock<D>::kSize;
-    PairBlock<D> block;
-    // The block's terms, one array per component (SIMD lanes store them side by side).
-    alignas(64) double force[D][B], work[D][B], continuity[B], diffusionRate[B];
-    for (auto pairs = neighbours.cursor(i); neighbours.nextBlock(s, i, pairs, block);) {
-      const int m = block.size;
-      // ivdep (the lanes are independent), not omp simd: GCC turns an omp simd loop's local
-      // aggregates (x_ij, the terms) into per-lane arrays before inlining and then gives up.
-#pragma GCC ivdep
-      for (int q = 0; q < m; ++q) {
-        std::array<double, D> x_ij;
-        for (int d = 0; d < D; ++d) x_ij[d] = block.x_ij[d][q];
-        const HydroPairTerms<D> t = hydroPairTerms<D, Terms>(s, si, i, block.j[q], x_ij, block.r[q], kernel,
-                                                             visc, laplacian, gravity_ms2, diffusion);
-        for (int d = 0; d < D; ++d) {
-          force[d][q] = t.force[d];
-          work[d][q] = t.work[d];
-        }
-        continuity[q] = t.continuity;
-        diffusionRate[q] = t.diffusion;
-      }
-      for (int q = 0; q < m; ++q) {
-        HydroPairTerms<D> t;
-        for (int d = 0; d < D; ++d) {
-          t.force[d] = force[d][q];
-          t.work[d] = work[d][q];
-        }
-        t.continuity = continuity[q];
-        t.diffusion = diffusionRate[q];
-        sums.add(t);
-      }
-    }
-  } else {
-    neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-      sums.add(hydroPairTerms<D, Terms>(s, si, i, j, x_ij, r, kernel, visc, laplacian, gravity_ms2, diffusion));
-    });
-  }
+  auto sums = sumPairTerms<D, HydroSums<D, Terms, Diffusion>>(
+      s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+        return hydroPairTerms<D, Terms>(s, si, i, j, x_ij, r, kernel, visc, laplacian, gravity_ms2, diffusion);
+      });
   if constexpr (Terms::momentum) {
     for (int d = 0; d < D; ++d) {
       if constexpr (Terms::gravity) sums.acc[d] += gravity_ms2[d];

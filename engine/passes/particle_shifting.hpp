@@ -38,6 +38,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/parallel.hpp"
+#include "engine/passes/pair_terms_sum.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -71,40 +72,20 @@ class ParticleShifting {
     const bool parallel = n >= kMinParallelNeighbour;
 
     // Sweep 1: concentration gradient and div r of each fluid particle. Over the neighbour list
-    // the pair terms of a block are computed in SIMD lanes, then added in pair order (as in
-    // velocity_gradient.hpp), so the sums are those of the visitor.
+    // the pair terms are computed in SIMD lanes, then added in pair order (pair_terms_sum.hpp),
+    // so the sums are those of the visitor.
 #pragma omp parallel if (parallel)
     {
       const auto [begin, end] = sweepRange(cells, s, omp_get_thread_num(), omp_get_num_threads());
       for (Eigen::Index i = begin; i < end; ++i) {
-        std::array<double, D> g{};
-        double divR = 0.0;
-        if constexpr (std::is_same_v<Neighbours, NeighbourList<D>>) {
-          constexpr int B = PairBlock<D>::kSize;
-          PairBlock<D> block;
-          alignas(64) double tg[B], rg[B];
-          for (auto pairs = cells.cursor(i); cells.nextBlock(s, i, pairs, block);) {
-            const int m = block.size;
-#pragma GCC ivdep
-            for (int q = 0; q < m; ++q) {
-              const PairTerms t = pairTerms(s, block.j[q], block.r[q], kernel, wDx, xSquared(block, q));
-              tg[q] = t.tensileGrad;
-              rg[q] = t.radialGrad;
-            }
-            for (int q = 0; q < m; ++q) {
-              for (int d = 0; d < D; ++d) g[d] += tg[q] * block.x_ij[d][q];
-              divR -= rg[q];
-            }
-          }
-        } else {
-          cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-            double xg = 0.0;
-            for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
-            const PairTerms t = pairTerms(s, j, r, kernel, wDx, xg);
-            for (int d = 0; d < D; ++d) g[d] += t.tensileGrad * x_ij[d];
-            divR -= t.radialGrad;
-          });
-        }
+        const auto sums = sumPairTerms<D, SweepSums>(
+            s, cells, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+              double xg = 0.0;
+              for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
+              return pairTerms(s, j, r, kernel, wDx, xg);
+            });
+        const auto& g = sums.g;
+        const double divR = sums.divR;
         for (int d = 0; d < D; ++d) gradC_[d][i] = g[d];
         divR_[i] = divR / D;
         nearSurface_[i] = 0;
@@ -172,6 +153,15 @@ class ParticleShifting {
   struct PairTerms {
     double tensileGrad, radialGrad;
   };
+  /// Sweep 1's sums for one particle: grad C and -sum_j V_j x_ij . grad W_ij.
+  struct SweepSums {
+    std::array<double, D> g{};
+    double divR = 0.0;
+    void add(const PairTerms& t, const std::array<double, D>& x_ij) {
+      for (int d = 0; d < D; ++d) g[d] += t.tensileGrad * x_ij[d];
+      divR -= t.radialGrad;
+    }
+  };
   template <class Kernel>
   static PairTerms pairTerms(const ParticleStore<D>& s, Eigen::Index j, double r, const Kernel& kernel,
                              double wDx, double xSquared) {
@@ -179,11 +169,6 @@ class ParticleShifting {
     const double ratio = kernel.W(r) / wDx;
     const double ratio2 = ratio * ratio;
     return {(1.0 + kTensileR * ratio2 * ratio2) * gf, xSquared * gf};
-  }
-  static double xSquared(const PairBlock<D>& block, int q) {
-    double xg = 0.0;
-    for (int d = 0; d < D; ++d) xg += block.x_ij[d][q] * block.x_ij[d][q];
-    return xg;
   }
 
   void resize(Eigen::Index n) {

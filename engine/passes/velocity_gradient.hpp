@@ -20,22 +20,43 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/passes/pair_terms_sum.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
 
 /// One pair's terms of k_i (and of L_i with the correction), each as it is added, so that the
 /// sums come out bit for bit the same whichever loop adds them (the visitor's, or the SIMD blocks').
-template <int D>
+template <int D, bool kCorrect>
 struct GradientPairTerms {
   double k[D][D];  ///< (v_j^a - v_i^a) x_ij^b gradFactor m_j / rho_j
   double L[D][D];  ///< x_ij^a x_ij^b gradFactor m_j / rho_j (subtracted: x_j - x_i = -x_ij)
 };
+/// Without the correction L is not a field: it would cost the SIMD blocks a lane array each.
+template <int D>
+struct GradientPairTerms<D, false> {
+  double k[D][D];
+};
+
+/// Particle i's sums: k_i, and L_i with the correction (added as the terms come, pair by pair).
+template <int D, bool kCorrect>
+struct GradientSums {
+  double k[D][D] = {};
+  double L[D][D] = {};
+  void add(const GradientPairTerms<D, kCorrect>& t, const std::array<double, D>& /*x_ij*/) {
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) k[a][b] += t.k[a][b];
+    if constexpr (kCorrect)
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) L[a][b] -= t.L[a][b];
+  }
+};
 
 template <int D, bool kCorrect, class Kernel>
-inline GradientPairTerms<D> gradientPairTerms(const ParticleStore<D>& s, Eigen::Index i, Eigen::Index j,
-                                              const std::array<double, D>& x_ij, double r, const Kernel& kernel) {
-  GradientPairTerms<D> t;
+inline GradientPairTerms<D, kCorrect> gradientPairTerms(const ParticleStore<D>& s, Eigen::Index i, Eigen::Index j,
+                                                        const std::array<double, D>& x_ij, double r,
+                                                        const Kernel& kernel) {
+  GradientPairTerms<D, kCorrect> t;
   const double f = kernel.gradFactor(r) * s.m[j] / s.rhoPred[j];
   for (int a = 0; a < D; ++a) {
     const double dv = s.vPred[a][j] - s.vPred[a][i];
@@ -49,7 +70,7 @@ inline GradientPairTerms<D> gradientPairTerms(const ParticleStore<D>& s, Eigen::
 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself; both visit
 /// the same pairs in the same order. Over the list the pair terms of each block are computed in
-/// SIMD lanes, then added in order (as in hydro.hpp).
+/// SIMD lanes, then added in order (pair_terms_sum.hpp).
 template <int D, class Neighbours, class Kernel, class Correct = std::false_type>
 void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           double viscosity_Pas, Correct = {}) {
@@ -61,50 +82,15 @@ void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, con
   {
     const auto [begin, end] = sweepRange(neighbours, s, omp_get_thread_num(), omp_get_num_threads());
     for (Eigen::Index i = begin; i < end; ++i) {
-      double k[D][D] = {};
-      [[maybe_unused]] Mat L = Mat::Zero();
-      auto add = [&](const GradientPairTerms<D>& t) {
-        for (int a = 0; a < D; ++a)
-          for (int b = 0; b < D; ++b) k[a][b] += t.k[a][b];
-        if constexpr (kCorrect)
-          for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b) L(a, b) -= t.L[a][b];
-      };
-      if constexpr (std::is_same_v<Neighbours, NeighbourList<D>>) {
-        constexpr int B = PairBlock<D>::kSize;
-        PairBlock<D> block;
-        alignas(64) double dk[D][D][B], dL[D][D][B];
-        for (auto pairs = neighbours.cursor(i); neighbours.nextBlock(s, i, pairs, block);) {
-          const int m = block.size;
-        // ivdep (the lanes are independent), not omp simd: GCC turns an omp simd loop's local
-        // aggregates (x_ij, the terms) into per-lane arrays before inlining and then gives up.
-#pragma GCC ivdep
-          for (int q = 0; q < m; ++q) {
-            std::array<double, D> x_ij;
-            for (int d = 0; d < D; ++d) x_ij[d] = block.x_ij[d][q];
-            const GradientPairTerms<D> t = gradientPairTerms<D, kCorrect>(s, i, block.j[q], x_ij, block.r[q], kernel);
-            for (int a = 0; a < D; ++a)
-              for (int b = 0; b < D; ++b) {
-                dk[a][b][q] = t.k[a][b];
-                if constexpr (kCorrect) dL[a][b][q] = t.L[a][b];
-              }
-          }
-          for (int q = 0; q < m; ++q) {
-            GradientPairTerms<D> t;
-            for (int a = 0; a < D; ++a)
-              for (int b = 0; b < D; ++b) {
-                t.k[a][b] = dk[a][b][q];
-                if constexpr (kCorrect) t.L[a][b] = dL[a][b][q];
-              }
-            add(t);
-          }
-        }
-      } else {
-        neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-          add(gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel));
-        });
-      }
+      auto sums = sumPairTerms<D, GradientSums<D, kCorrect>>(
+          s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+            return gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel);
+          });
+      auto& k = sums.k;
       if constexpr (Correct::value) {
+        Mat L;
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) L(a, b) = sums.L[a][b];
         if (L.determinant() > minDet) {
           Mat raw;
           for (int a = 0; a < D; ++a)
