@@ -26,8 +26,8 @@ namespace sph {
 /// termsOf(j, x_ij, r) -> Terms for each neighbour j of particle i; sums.add(terms, x_ij) in pair order.
 /// Always inlined: called out of line (GCC's choice for the 3D gradient), the sweep lost 8%.
 template <int D, class Sums, class Neighbours, class TermsOf>
-[[gnu::always_inline]] inline Sums sumPairTerms(const ParticleStore<D>& s, const Neighbours& neighbours, Eigen::Index i,
-                         const TermsOf& termsOf, Sums sums = {}) {
+[[gnu::always_inline]] inline Sums sumPairTerms(const ParticleStore<D>& s, const Neighbours& neighbours,
+                                                Eigen::Index i, const TermsOf& termsOf, Sums sums = {}) {
   using Terms = std::invoke_result_t<const TermsOf&, Eigen::Index, const std::array<double, D>&, double>;
   if constexpr (std::is_same_v<Neighbours, NeighbourList<D>>) {
     constexpr int B = PairBlock<D>::kSize;

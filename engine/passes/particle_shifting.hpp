@@ -84,10 +84,8 @@ class ParticleShifting {
               for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
               return pairTerms(s, j, r, kernel, wDx, xg);
             });
-        const auto& g = sums.g;
-        const double divR = sums.divR;
-        for (int d = 0; d < D; ++d) gradC_[d][i] = g[d];
-        divR_[i] = divR / D;
+        for (int d = 0; d < D; ++d) gradC_[d][i] = sums.g[d];
+        divR_[i] = sums.divR / D;
         nearSurface_[i] = 0;
       }
     }
