@@ -72,6 +72,12 @@ TEST(SimdSweeps, GradientCorrectionAndDensityDiffusionOverTheListEqualTheVisitor
       kernels::DeltaSphDensityDiffusion(0.1, h, st.physics.soundSpeed_ms, st.physics.density_kgm3));
 }
 
+// 3D with the correction: 18 fields a pair, the most any sweep has (pair_terms_sum.hpp unrolls
+// their copies; a field copied to the wrong lane would show here).
+TEST(SimdSweeps, GradientCorrectionOverTheListEqualsTheVisitor3D) {
+  expectListSweepsEqualVisitorSweeps<3, HydroTerms<true, true, true>, std::true_type>();
+}
+
 TEST(SimdSweeps, ThreadRangesCoverTheFluidInOrderWithBalancedPairs) {
   PassScene<2>& sc = passScene<2>(10000);
   omp_set_num_threads(2);
