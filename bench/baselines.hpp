@@ -24,7 +24,7 @@ void bruteForceNeighbours(const ParticleStore<D>& s, double cutoff, Eigen::Index
   for (Eigen::Index j = 0; j < n; ++j) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) {
-      const double dx = s.x[d][i] - s.x[d][j];
+      const double dx = s.x()[d][i] - s.x()[d][j];
       r2 += dx * dx;
     }
     if (r2 < cut2 && j != i) f(j, std::sqrt(r2));
@@ -126,13 +126,13 @@ class NaiveMomentum {
     for (Eigen::Index i : order) {
       NaiveParticle<D> q{};
       for (int d = 0; d < D; ++d) {
-        q.x[d] = s.x[d][i];
-        q.v[d] = s.vPred[d][i];
+        q.x[d] = s.x()[d][i];
+        q.v[d] = s.vPred()[d][i];
       }
-      q.rho = s.rhoPred[i];
-      q.p = s.p[i];
-      q.m = s.m[i];
-      for (int c = 0; c < D * (D + 1) / 2; ++c) q.tau[static_cast<std::size_t>(c)] = s.tau[c][i];
+      q.rho = s.rhoPred()[i];
+      q.p = s.p()[i];
+      q.m = s.m()[i];
+      for (int c = 0; c < D * (D + 1) / 2; ++c) q.tau[static_cast<std::size_t>(c)] = s.tau()[c][i];
       q.fluid = i < s.nFluid;
       out.push_back(q);
     }

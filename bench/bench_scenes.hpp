@@ -106,11 +106,11 @@ struct PassScene {
     store.activate(Field::EnergyRate);
     // A small density wave, so that pressures differ from pair to pair.
     for (Eigen::Index i = 0; i < store.nFluid; ++i)
-      store.rhoPred[i] = st.physics.density_kgm3 * (1.0 + 1e-3 * std::sin(97.0 * store.x[0][i] + 61.0 * store.x[1][i]));
+      store.rhoPred()[i] = st.physics.density_kgm3 * (1.0 + 1e-3 * std::sin(97.0 * store.x()[0][i] + 61.0 * store.x()[1][i]));
     std::array<double, D> lo, hi;
     for (int d = 0; d < D; ++d) {
-      lo[d] = std::min(st.domain.min[d], store.x[d].minCoeff());
-      hi[d] = std::max(st.domain.max[d], store.x[d].maxCoeff());
+      lo[d] = std::min(st.domain.min[d], store.x()[d].minCoeff());
+      hi[d] = std::max(st.domain.max[d], store.x()[d].maxCoeff());
     }
     cells = std::make_unique<CellList<D>>(lo, hi, kernel.support());
     cells->build(store);
@@ -142,8 +142,8 @@ struct PassScene {
     const Vec3& g = settings.physics.gravity_ms2;
     equationOfStatePass(store, eos);
     wallPressurePass(store, *cells, kernel, eos, g, false);
-    velocityGradientPass(store, *cells, kernel, settings.physics.viscosity_Pas);
-    wallStressPass(store, *cells, kernel, settings.physics.viscosity_Pas);
+    velocityGradientPass(store, *cells, kernel, NewtonianLaw{settings.physics.viscosity_Pas});
+    wallStressPass(store, *cells, kernel, NewtonianLaw{settings.physics.viscosity_Pas});
   }
 
  private:

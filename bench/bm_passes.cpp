@@ -65,9 +65,9 @@ void velocityGradientBench(benchmark::State& state) {
   PassScene<D>& sc = passScene<D>(state.range(0));
   for (auto _ : state) {
     if constexpr (kCellScan)
-      velocityGradientPass(sc.store, *sc.cells, sc.kernel, sc.settings.physics.viscosity_Pas);
+      velocityGradientPass(sc.store, *sc.cells, sc.kernel, NewtonianLaw{sc.settings.physics.viscosity_Pas});
     else
-      velocityGradientPass(sc.store, sc.neighbours, sc.kernel, sc.settings.physics.viscosity_Pas);
+      velocityGradientPass(sc.store, sc.neighbours, sc.kernel, NewtonianLaw{sc.settings.physics.viscosity_Pas});
     benchmark::ClobberMemory();
   }
   pairCounters(state, sc);
@@ -154,7 +154,7 @@ void shiftingBench(benchmark::State& state) {
   useThreads(state);
   PassScene<D>& sc = passScene<D>(state.range(0));
   ParticleStore<D> s = sc.store;
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v[0][i] = 0.1;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v()[0][i] = 0.1;
   ParticleShifting<D> shifting(4.0, sc.settings.numerics.spacing_m);
   for (auto _ : state) {
     if constexpr (kCellScan)

@@ -87,7 +87,7 @@ template <int D>
 inline Eigen::Index CellList<D>::cellOf(const ParticleStore<D>& s, Index i) const {
   Index c = 0, stride = 1;
   for (int d = 0; d < D; ++d) {
-    Index k = static_cast<Index>(std::floor((s.x[d][i] - lo_[d]) * invEdge_[d])) + 1;
+    Index k = static_cast<Index>(std::floor((s.x()[d][i] - lo_[d]) * invEdge_[d])) + 1;
     k = k < 1 ? 1 : (k > n_[d] - 2 ? n_[d] - 2 : k);
     c += k * stride;
     stride *= n_[d];
@@ -105,7 +105,7 @@ inline void CellList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&&
   const double cut2 = cutoff_ * cutoff_;
   const Index c = cellOfParticle_[static_cast<std::size_t>(i)];
   Point xi;
-  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
   auto visitRow = [&](Index rowCentre) {
     const Index begin = cellStart_[static_cast<std::size_t>(rowCentre - 1)];
     const Index end = cellStart_[static_cast<std::size_t>(rowCentre + 2)];
@@ -114,7 +114,7 @@ inline void CellList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&&
       Point xij;
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        xij[d] = xi[d] - s.x[d][j];
+        xij[d] = xi[d] - s.x()[d][j];
         r2 += xij[d] * xij[d];
       }
       if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));
@@ -139,7 +139,7 @@ void CellList<D>::forEachNeighborPeriodic(const ParticleStore<D>& s, Index i, F&
     c /= n_[d];
   }
   Point xi;
-  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
   std::array<Index, D> off;
   off.fill(-1);
   while (true) {
@@ -160,7 +160,7 @@ void CellList<D>::forEachNeighborPeriodic(const ParticleStore<D>& s, Index i, F&
       Point xij;
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        xij[d] = separation(d, xi[d], s.x[d][j]);
+        xij[d] = separation(d, xi[d], s.x()[d][j]);
         r2 += xij[d] * xij[d];
       }
       if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));

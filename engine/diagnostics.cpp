@@ -20,28 +20,28 @@ FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
   st.maxDensity = -st.minDensity;
   const bool energy = s.isActive(Field::Energy);
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-    xmin = std::min(xmin, s.x[0][i]);
-    xmax = std::max(xmax, s.x[0][i]);
-    zmin = std::min(zmin, s.x[D - 1][i]);
-    zmax = std::max(zmax, s.x[D - 1][i]);
-    st.maxPressure_Pa = std::max(st.maxPressure_Pa, s.p[i]);
-    st.minDensity = std::min(st.minDensity, s.rho[i]);
-    st.maxDensity = std::max(st.maxDensity, s.rho[i]);
+    xmin = std::min(xmin, s.x()[0][i]);
+    xmax = std::max(xmax, s.x()[0][i]);
+    zmin = std::min(zmin, s.x()[D - 1][i]);
+    zmax = std::max(zmax, s.x()[D - 1][i]);
+    st.maxPressure_Pa = std::max(st.maxPressure_Pa, s.p()[i]);
+    st.minDensity = std::min(st.minDensity, s.rho()[i]);
+    st.maxDensity = std::max(st.maxDensity, s.rho()[i]);
     double v2 = 0.0, gx = 0.0;
     for (int d = 0; d < D; ++d) {
-      v2 += s.v[d][i] * s.v[d][i];
-      gx += settings.physics.gravity_ms2[d] * s.x[d][i];
-      st.momentum[d] += s.m[i] * s.v[d][i];
+      v2 += s.v()[d][i] * s.v()[d][i];
+      gx += settings.physics.gravity_ms2[d] * s.x()[d][i];
+      st.momentum[d] += s.m()[i] * s.v()[d][i];
     }
     st.maxSpeed_ms = std::max(st.maxSpeed_ms, std::sqrt(v2));
-    st.kineticEnergy_J += 0.5 * s.m[i] * v2;
-    st.potentialEnergy_J -= s.m[i] * gx;
-    if (energy) st.internalEnergy_J += s.m[i] * s.e[i];
+    st.kineticEnergy_J += 0.5 * s.m()[i] * v2;
+    st.potentialEnergy_J -= s.m()[i] * gx;
+    if (energy) st.internalEnergy_J += s.m()[i] * s.e()[i];
   }
   st.width_m = xmax - xmin + dx;
   st.height_m = zmax - zmin + dx;
   for (Eigen::Index w = s.wallBegin(); w < s.wallEnd(); ++w)
-    st.maxWallPressure_Pa = std::max(st.maxWallPressure_Pa, s.p[w]);
+    st.maxWallPressure_Pa = std::max(st.maxWallPressure_Pa, s.p()[w]);
   const double rho0 = settings.physics.density_kgm3;
   st.maxDensityDeviation = std::max(std::abs(st.maxDensity / rho0 - 1.0), std::abs(st.minDensity / rho0 - 1.0));
   st.insideWalls = static_cast<std::int64_t>(particlesInsideWalls(s, settings).size());
@@ -100,7 +100,7 @@ std::string idList(const ParticleStore<D>& s, const std::vector<Eigen::Index>& i
 template <int D>
 std::string where(const ParticleStore<D>& s, Eigen::Index i) {
   std::string pos = "(";
-  for (int d = 0; d < D; ++d) pos += fmt::format("{}{:.4g}", d ? ", " : "", s.x[d][i]);
+  for (int d = 0; d < D; ++d) pos += fmt::format("{}{:.4g}", d ? ", " : "", s.x()[d][i]);
   return pos + ") m";
 }
 
@@ -112,7 +112,7 @@ std::vector<Eigen::Index> particlesInsideWalls(const ParticleStore<D>& s, const 
   if (settings.walls.empty()) return out;
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
     Vec3 p{};
-    for (int d = 0; d < D; ++d) p[d] = s.x[d][i];
+    for (int d = 0; d < D; ++d) p[d] = s.x()[d][i];
     for (const WallSpec& w : settings.walls)
       if (behindWall(w, p, D)) {
         out.push_back(i);
@@ -153,12 +153,12 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
         bad.push_back(i);
       }
   };
-  for (int d = 0; d < D; ++d) { scan(s.x[d], "position"); scan(s.v[d], "velocity"); }
-  for (int d = 0; d < D; ++d) { scan(s.vPred[d], "predicted velocity"); scan(s.dvdt[d], "acceleration"); }
-  scan(s.rho, "density"); scan(s.rhoPred, "predicted density"); scan(s.drhodt, "density rate");
-  scan(s.p, "pressure");
-  if (s.isActive(Field::Energy)) scan(s.e, "energy");
-  if (s.isActive(Field::Stress)) for (const auto& a : s.tau) scan(a, "stress");
+  for (int d = 0; d < D; ++d) { scan(s.x()[d], "position"); scan(s.v()[d], "velocity"); }
+  for (int d = 0; d < D; ++d) { scan(s.vPred()[d], "predicted velocity"); scan(s.dvdt()[d], "acceleration"); }
+  scan(s.rho(), "density"); scan(s.rhoPred(), "predicted density"); scan(s.drhodt(), "density rate");
+  scan(s.p(), "pressure");
+  if (s.isActive(Field::Energy)) scan(s.e(), "energy");
+  if (s.isActive(Field::Stress)) for (const auto& a : s.tau()) scan(a, "stress");
   if (!bad.empty()) {
     std::sort(bad.begin(), bad.end());
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
@@ -169,7 +169,7 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
 
   for (Eigen::Index i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d)
-      if (s.x[d][i] < settings.domain.min[d] || s.x[d][i] > settings.domain.max[d]) {
+      if (s.x()[d][i] < settings.domain.min[d] || s.x()[d][i] > settings.domain.max[d]) {
         bad.push_back(i);
         break;
       }
@@ -188,7 +188,7 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
   Eigen::Index worst = -1;
   double worstDev = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double dev = std::abs(s.rho[i] / rho0 - 1.0);
+    const double dev = std::abs(s.rho()[i] / rho0 - 1.0);
     if (dev > limit) {
       bad.push_back(i);
       if (dev > worstDev) { worstDev = dev; worst = i; }
@@ -199,7 +199,7 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
                   fmt::format("{} fluid particle(s) have a density more than {:.3g}% from rho0 = {} kg/m^3 "
                               "(health.max_density_deviation = {}); the worst, id {}, has {:.6g} kg/m^3 at {} "
                               "(ids {})", bad.size(), 100 * limit, rho0, limit,
-                              s.id[static_cast<std::size_t>(worst)], s.rho[worst], where(s, worst),
+                              s.id[static_cast<std::size_t>(worst)], s.rho()[worst], where(s, worst),
                               idList(s, bad)));
 
   if (!settings.time.fixedStep_s && firstStep_s > 0 && dt_s < settings.health.minStepFraction * firstStep_s)

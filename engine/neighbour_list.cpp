@@ -89,7 +89,7 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
     const auto& grid = cells.gridSize();
     const std::int32_t* sorted = cells.sorted().data();
     std::array<double, D> xi;
-    for (int d = 0; d < D; ++d) xi[d] = store.x[d][i];
+    for (int d = 0; d < D; ++d) xi[d] = store.x()[d][i];
     // The rows of cells around i's, and every candidate in them: room for all of them is made
     // first, so that they can be written straight to where they end up (2D: the list's block;
     // 3D: the scratch the differences are encoded from).
@@ -130,7 +130,7 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
         const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sorted + k));
         __m512d r2 = _mm512_setzero_pd();
         for (int d = 0; d < D; ++d) {
-          const __m512d dx = _mm512_sub_pd(xiv[d], _mm512_i32gather_pd(jv, store.x[d].data(), 8));
+          const __m512d dx = _mm512_sub_pd(xiv[d], _mm512_i32gather_pd(jv, store.x()[d].data(), 8));
           r2 = _mm512_add_pd(r2, _mm512_mul_pd(dx, dx));
         }
         const __mmask8 keep = static_cast<__mmask8>(_mm512_cmp_pd_mask(r2, cut2v, _CMP_LT_OQ) &
@@ -143,7 +143,7 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
         const std::int32_t j = sorted[k];
         double r2 = 0.0;
         for (int d = 0; d < D; ++d) {
-          const double xij = xi[d] - store.x[d][j];
+          const double xij = xi[d] - store.x()[d][j];
           r2 += xij * xij;
         }
         data[used] = j;

@@ -187,14 +187,14 @@ inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i
   std::int32_t last = static_cast<std::int32_t>(i);
   const std::int32_t n = count_[static_cast<std::size_t>(i)];
   std::array<double, D> xi;
-  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
   if (cells_->anyPeriodic()) {
     for (std::int32_t k = 0; k < n; ++k) {
       const Index j = decodeNeighbour(word, last);
       std::array<double, D> xij;
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        xij[d] = cells_->separation(d, xi[d], s.x[d][j]);
+        xij[d] = cells_->separation(d, xi[d], s.x()[d][j]);
         r2 += xij[d] * xij[d];
       }
       f(j, xij, std::sqrt(r2));
@@ -206,7 +206,7 @@ inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i
     std::array<double, D> xij;
     double r2 = 0.0;  // the very arithmetic of CellList::forEachNeighbor
     for (int d = 0; d < D; ++d) {
-      xij[d] = xi[d] - s.x[d][j];
+      xij[d] = xi[d] - s.x()[d][j];
       r2 += xij[d] * xij[d];
     }
     f(j, xij, std::sqrt(r2));
@@ -239,14 +239,14 @@ inline bool NeighbourList<D>::nextBlock(const ParticleStore<D>& s, Index i, Curs
     c.word += m;
   }
   std::array<double, D> xi;
-  for (int d = 0; d < D; ++d) xi[d] = s.x[d][i];
+  for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
   if (cells_->anyPeriodic()) {
     for (int q = 0; q < m; ++q) {
       const Index j = js[q];
       block.j[q] = js[q];
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) {
-        block.x_ij[d][q] = cells_->separation(d, xi[d], s.x[d][j]);
+        block.x_ij[d][q] = cells_->separation(d, xi[d], s.x()[d][j]);
         r2 += block.x_ij[d][q] * block.x_ij[d][q];
       }
       block.r[q] = std::sqrt(r2);
@@ -259,7 +259,7 @@ inline bool NeighbourList<D>::nextBlock(const ParticleStore<D>& s, Index i, Curs
     block.j[q] = js[q];  // (3D: the same value again)
     double r2 = 0.0;  // the very arithmetic of CellList::forEachNeighbor
     for (int d = 0; d < D; ++d) {
-      const double xij = xi[d] - s.x[d][j];
+      const double xij = xi[d] - s.x()[d][j];
       block.x_ij[d][q] = xij;
       r2 += xij * xij;
     }

@@ -28,36 +28,15 @@ void compact(A& a, const std::vector<char>& removed, Eigen::Index newSize) {
 template <int D>
 template <class Fn>
 void ParticleStore<D>::forEachArray(Fn&& fn) {
-  for (auto& a : x) fn(a);
-  for (auto& a : v) fn(a);
-  for (auto& a : vPred) fn(a);
-  for (auto& a : dvdt) fn(a);
-  fn(rho); fn(rhoPred); fn(drhodt); fn(p); fn(m);
-  if (isActive(Field::Energy)) fn(e);
-  if (isActive(Field::EnergyRate)) fn(dedt);
-  if (isActive(Field::Stress))
-    for (auto& a : tau) fn(a);
-  if (isActive(Field::NoSlipVelocity))
-    for (auto& a : vNoSlip) fn(a);
-  if (isActive(Field::TransportAcceleration))
-    for (auto& a : aTransport) fn(a);
-  if (isActive(Field::TransportShift))
-    for (auto& a : vShift) fn(a);
+  for (const FieldInfo& f : kFields)
+    if (isActive(f.field))
+      for (Array& a : columns(f.field)) fn(a);
 }
 
 template <int D>
 void ParticleStore<D>::activate(Field f) {
   active_[static_cast<int>(f)] = true;
-  const Eigen::Index n = size();
-  switch (f) {
-    case Field::Energy: e = Array::Zero(n); break;
-    case Field::EnergyRate: dedt = Array::Zero(n); break;
-    case Field::Stress: for (auto& a : tau) a = Array::Zero(n); break;
-    case Field::NoSlipVelocity: for (auto& a : vNoSlip) a = Array::Zero(n); break;
-    case Field::TransportAcceleration: for (auto& a : aTransport) a = Array::Zero(n); break;
-    case Field::TransportShift: for (auto& a : vShift) a = Array::Zero(n); break;
-    default: break;  // the core fields are always allocated
-  }
+  for (Array& a : columns(f)) a = Array::Zero(size());
 }
 
 template <int D>
@@ -81,27 +60,17 @@ Eigen::Index ParticleStore<D>::append(Kind k, const std::array<double, D>& pos,
   // Ranges are contiguous, so a kind may only follow its own kind or an earlier one.
   assert(k != Kind::Fluid || (nWall == 0 && nDummy == 0));
   assert(k != Kind::Wall || nDummy == 0);
+  // Every active field starts at zero but for the state the particle is given.
+  forEachArray([](Array& a) { pushBack(a, 0.0); });
+  const Eigen::Index i = size();
   for (int d = 0; d < D; ++d) {
-    pushBack(x[d], pos[d]);
-    pushBack(v[d], vel[d]);
-    pushBack(vPred[d], vel[d]);
-    pushBack(dvdt[d], 0.0);
+    x()[d][i] = pos[d];
+    v()[d][i] = vel[d];
+    vPred()[d][i] = vel[d];
   }
-  pushBack(rho, rho_kgm3);
-  pushBack(rhoPred, rho_kgm3);
-  pushBack(drhodt, 0.0);
-  pushBack(p, 0.0);
-  pushBack(m, mass_kg);
-  if (isActive(Field::Energy)) pushBack(e, 0.0);
-  if (isActive(Field::EnergyRate)) pushBack(dedt, 0.0);
-  if (isActive(Field::Stress))
-    for (auto& a : tau) pushBack(a, 0.0);
-  if (isActive(Field::NoSlipVelocity))
-    for (auto& a : vNoSlip) pushBack(a, 0.0);
-  if (isActive(Field::TransportAcceleration))
-    for (auto& a : aTransport) pushBack(a, 0.0);
-  if (isActive(Field::TransportShift))
-    for (auto& a : vShift) pushBack(a, 0.0);
+  rho()[i] = rho_kgm3;
+  rhoPred()[i] = rho_kgm3;
+  m()[i] = mass_kg;
   kind.push_back(k);
   id.push_back(particleId);
   switch (k) {
@@ -147,16 +116,8 @@ void ParticleStore<D>::permuteFluid(const std::vector<Eigen::Index>& order) {
 template <int D>
 std::size_t ParticleStore<D>::bytesAllocated() const {
   std::size_t bytes = 0;
-  auto add = [&](const Array& a) { bytes += static_cast<std::size_t>(a.size()) * sizeof(double); };
-  for (const auto& a : x) add(a);
-  for (const auto& a : v) add(a);
-  for (const auto& a : vPred) add(a);
-  for (const auto& a : dvdt) add(a);
-  add(rho); add(rhoPred); add(drhodt); add(p); add(m); add(e); add(dedt);
-  for (const auto& a : tau) add(a);
-  for (const auto& a : vNoSlip) add(a);
-  for (const auto& a : aTransport) add(a);
-  for (const auto& a : vShift) add(a);
+  for (const auto& field : columns_)
+    for (const Array& a : field) bytes += static_cast<std::size_t>(a.size()) * sizeof(double);
   bytes += kind.size() * sizeof(Kind) + id.size() * sizeof(std::int64_t);
   bytes += nearestWall.size() * sizeof(std::int32_t);
   return bytes;

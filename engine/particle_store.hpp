@@ -2,59 +2,103 @@
 /// @file particle_store.hpp
 /// @brief Structure-of-arrays particle store: one contiguous Eigen array per field and component.
 ///
+/// The fields are those of the field table (fields.hpp), one Eigen array per component.
 /// Particles are kept in three contiguous ranges: fluid [0, nFluid), wall [nFluid, nFluid+nWall),
 /// dummy [nFluid+nWall, size). `id` is stable across removal and reordering, so output stays
 /// comparable. Optional fields (energy, stress) have zero length unless activated.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
-#include <string_view>
+#include <span>
+#include <type_traits>
 #include <vector>
+
+#include "engine/fields.hpp"
 
 namespace sph {
 
 enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2 };
 
-/// The closed set of per-particle fields. Position/velocity/... are vectors (D components).
-enum class Field : int {
-  Position, Velocity, VelocityPred, Acceleration, Density, DensityPred, DensityRate,
-  Pressure, Mass, Energy, EnergyRate, Stress, NoSlipVelocity, TransportAcceleration, TransportShift,
-  Kind, Id, Count
+/// A contiguous range of particle indices [begin, end).
+struct ParticleRange {
+  Eigen::Index begin = 0, end = 0;
+  bool contains(Eigen::Index i) const { return i >= begin && i < end; }
+  Eigen::Index size() const { return end - begin; }
 };
-inline constexpr std::array<std::string_view, static_cast<int>(Field::Count)> kFieldNames = {
-    "position", "velocity", "velocity_pred", "acceleration", "density", "density_pred",
-    "density_rate", "pressure", "mass", "energy", "energy_rate", "stress", "no_slip_velocity",
-    "transport_acceleration", "transport_shift", "kind", "id"};
-static_assert(kFieldNames.size() == static_cast<std::size_t>(Field::Count));
 
 template <int D>
 struct ParticleStore {
   static_assert(D == 2 || D == 3);
   static constexpr int kDim = D;
-  /// Independent components of the symmetric stress tensor: xx, yy, xy (2D); xx, yy, zz, xy, xz, yz (3D).
+  /// Independent components of a symmetric tensor (symIndex): xx, yy, xy (2D); xx, yy, zz, xy, xz, yz (3D).
   static constexpr int kStressComponents = D * (D + 1) / 2;
   using Array = Eigen::ArrayXd;
+  /// A field's component arrays; scalars are one Array.
+  template <Field F>
+  using ColumnsOf = std::conditional_t<fieldInfo(F).shape == Shape::Scalar, Array&,
+                                       std::span<Array, static_cast<std::size_t>(components(F, D))>>;
+  template <Field F>
+  using ConstColumnsOf = std::conditional_t<fieldInfo(F).shape == Shape::Scalar, const Array&,
+                                            std::span<const Array, static_cast<std::size_t>(components(F, D))>>;
 
-  std::array<Array, D> x;        ///< position (m)
-  std::array<Array, D> v;        ///< velocity (m/s): v_n, or v_{n+1/2} inside a step
-  std::array<Array, D> vPred;    ///< velocity the force passes see (m/s): predicted v_{n+1}
-  std::array<Array, D> dvdt;     ///< acceleration (m/s^2)
-  Array rho;                     ///< density (kg/m^3), advanced state
-  Array rhoPred;                 ///< density the passes see (kg/m^3)
-  Array drhodt;                  ///< density rate (kg/m^3/s)
-  Array p;                       ///< pressure (Pa), from rhoPred (fluid) or the wall pass
-  Array m;                       ///< mass (kg)
-  Array e;                       ///< specific internal energy (J/kg); optional
-  Array dedt;                    ///< its rate (W/kg); optional
-  std::array<Array, kStressComponents> tau;  ///< deviatoric stress (Pa); optional
+  /// The component arrays of field F (fields.hpp), e.g. column<Field::Stress>()[symIndex<D>(0, 1)][i].
+  template <Field F>
+  ColumnsOf<F> column() {
+    auto& c = columns_[static_cast<int>(F)];
+    if constexpr (fieldInfo(F).shape == Shape::Scalar) return c[0];
+    else return ColumnsOf<F>(c.data(), static_cast<std::size_t>(components(F, D)));
+  }
+  template <Field F>
+  ConstColumnsOf<F> column() const {
+    const auto& c = columns_[static_cast<int>(F)];
+    if constexpr (fieldInfo(F).shape == Shape::Scalar) return c[0];
+    else return ConstColumnsOf<F>(c.data(), static_cast<std::size_t>(components(F, D)));
+  }
+  /// The component arrays of any field, for code that iterates the field table.
+  std::span<Array> columns(Field f) {
+    return {columns_[static_cast<int>(f)].data(), static_cast<std::size_t>(components(f, D))};
+  }
+  std::span<const Array> columns(Field f) const {
+    return {columns_[static_cast<int>(f)].data(), static_cast<std::size_t>(components(f, D))};
+  }
+
+  // The fields the passes read and write, by the names of the paper's equations.
+  auto x() { return column<Field::Position>(); }                 ///< position (m)
+  auto x() const { return column<Field::Position>(); }
+  auto v() { return column<Field::Velocity>(); }                 ///< velocity (m/s): v_n, or v_{n+1/2} inside a step
+  auto v() const { return column<Field::Velocity>(); }
+  auto vPred() { return column<Field::VelocityPred>(); }         ///< velocity the force passes see: predicted v_{n+1}
+  auto vPred() const { return column<Field::VelocityPred>(); }
+  auto dvdt() { return column<Field::Acceleration>(); }          ///< acceleration (m/s^2)
+  auto dvdt() const { return column<Field::Acceleration>(); }
+  Array& rho() { return column<Field::Density>(); }              ///< density (kg/m^3), advanced state
+  const Array& rho() const { return column<Field::Density>(); }
+  Array& rhoPred() { return column<Field::DensityPred>(); }      ///< density the passes see (kg/m^3)
+  const Array& rhoPred() const { return column<Field::DensityPred>(); }
+  Array& drhodt() { return column<Field::DensityRate>(); }       ///< density rate (kg/m^3/s)
+  const Array& drhodt() const { return column<Field::DensityRate>(); }
+  Array& p() { return column<Field::Pressure>(); }               ///< pressure (Pa), from rhoPred (fluid) or the wall pass
+  const Array& p() const { return column<Field::Pressure>(); }
+  Array& m() { return column<Field::Mass>(); }                   ///< mass (kg)
+  const Array& m() const { return column<Field::Mass>(); }
+  Array& e() { return column<Field::Energy>(); }                 ///< specific internal energy (J/kg); optional
+  const Array& e() const { return column<Field::Energy>(); }
+  Array& dedt() { return column<Field::EnergyRate>(); }          ///< its rate (W/kg); optional
+  const Array& dedt() const { return column<Field::EnergyRate>(); }
+  auto tau() { return column<Field::Stress>(); }                 ///< deviatoric stress (Pa), packed by symIndex; optional
+  auto tau() const { return column<Field::Stress>(); }
   /// Velocity the Laplacian viscosity sees (m/s): vPred for fluid, the no-slip mirror
   /// 2 v_wall - v~ for wall and dummy particles (wall_velocity.hpp); optional.
-  std::array<Array, D> vNoSlip;
+  auto vNoSlip() { return column<Field::NoSlipVelocity>(); }
+  auto vNoSlip() const { return column<Field::NoSlipVelocity>(); }
   /// Transport-velocity formulation (optional, numerics.transport_velocity): the background-pressure
   /// acceleration -grad p_b / rho (m/s^2) of the last force evaluation, and the shift dv = v~ - v
   /// (m/s) of the current drift (dt/2 times it; zero for walls and dummies).
-  std::array<Array, D> aTransport;
-  std::array<Array, D> vShift;
+  auto aTransport() { return column<Field::TransportAcceleration>(); }
+  auto aTransport() const { return column<Field::TransportAcceleration>(); }
+  auto vShift() { return column<Field::TransportShift>(); }
+  auto vShift() const { return column<Field::TransportShift>(); }
+
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
   /// For each dummy particle (in order), the index of its nearest wall particle, counted from wallBegin().
@@ -67,9 +111,16 @@ struct ParticleStore {
   Eigen::Index wallBegin() const { return nFluid; }
   Eigen::Index wallEnd() const { return nFluid + nWall; }
   Eigen::Index dummyBegin() const { return nFluid + nWall; }
+  /// The particles of each kind. Fluid neighbours are those in fluid(); a pass updates the
+  /// particles of its own range.
+  ParticleRange fluid() const { return {0, nFluid}; }
+  ParticleRange walls() const { return {nFluid, nFluid + nWall}; }
+  ParticleRange dummies() const { return {nFluid + nWall, nFluid + nWall + nDummy}; }
+  /// Walls and dummies together: the boundary particles.
+  ParticleRange boundary() const { return {nFluid, nFluid + nWall + nDummy}; }
 
   bool isActive(Field f) const { return active_[static_cast<int>(f)]; }
-  /// Allocate an optional field (Energy, EnergyRate, Stress) for the current size, zero-filled.
+  /// Allocate an optional field for the current size, zero-filled.
   void activate(Field f);
 
   /// Allocate the given counts, zero-filled, kinds set by range and id = index.
@@ -91,8 +142,13 @@ struct ParticleStore {
 
  private:
   template <class Fn> void forEachArray(Fn&& fn);
-  std::array<bool, static_cast<int>(Field::Count)> active_ = {
-      true, true, true, true, true, true, true, true, true, false, false, false, false, false, false, true, true};
+  static constexpr std::array<bool, kFieldCount> alwaysActive() {
+    std::array<bool, kFieldCount> a{};
+    for (int f = 0; f < kFieldCount; ++f) a[f] = !kFields[f].optional;
+    return a;
+  }
+  std::array<std::array<Array, kMaxComponents>, kFieldCount> columns_;
+  std::array<bool, kFieldCount> active_ = alwaysActive();
 };
 
 extern template struct ParticleStore<2>;

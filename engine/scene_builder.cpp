@@ -267,8 +267,8 @@ void checkFluidClearOfWalls(const ParticleStore<D>& s, const Settings& settings,
   const double dx = settings.numerics.spacing_m;
   std::array<double, D> lo, hi;
   for (int d = 0; d < D; ++d) {
-    lo[d] = s.x[d].minCoeff();
-    hi[d] = s.x[d].maxCoeff();
+    lo[d] = s.x()[d].minCoeff();
+    hi[d] = s.x()[d].maxCoeff();
   }
   CellList<D> cells(lo, hi, dx);
   cells.build(s);
@@ -293,7 +293,7 @@ void checkFluidClearOfWalls(const ParticleStore<D>& s, const Settings& settings,
   const std::size_t block = static_cast<std::size_t>(
       std::upper_bound(blockEnd.begin(), blockEnd.end(), static_cast<std::size_t>(culprit)) - blockEnd.begin());
   std::string at = "(";
-  for (int d = 0; d < D; ++d) at += (d ? ", " : "") + std::to_string(s.x[d][culprit]);
+  for (int d = 0; d < D; ++d) at += (d ? ", " : "") + std::to_string(s.x()[d][culprit]);
   throw SceneError("fluid[" + std::to_string(block) + "] overlaps a wall: its particle at " + at + ") m " + how +
                    "; keep fluid blocks at least half a spacing (numerics.spacing) clear of every [[wall]]");
 }
@@ -339,14 +339,14 @@ ParticleStore<D> buildScene(const Settings& settings) {
   }
   ParticleStore<D> s;
   s.resize(static_cast<Eigen::Index>(fluid.position.size()), nWall, nDummy);
-  s.m.setConstant(mass);
-  s.rho.setConstant(rho0);
-  s.rhoPred.setConstant(rho0);
+  s.m().setConstant(mass);
+  s.rho().setConstant(rho0);
+  s.rhoPred().setConstant(rho0);
   Eigen::Index i = 0;
   auto place = [&](const Point<D>& pos, const Point<D>* vel) {
     for (int d = 0; d < D; ++d) {
-      s.x[d][i] = pos[d];
-      s.v[d][i] = s.vPred[d][i] = vel ? (*vel)[d] : 0.0;
+      s.x()[d][i] = pos[d];
+      s.v()[d][i] = s.vPred()[d][i] = vel ? (*vel)[d] : 0.0;
     }
     ++i;
   };
@@ -354,11 +354,11 @@ ParticleStore<D> buildScene(const Settings& settings) {
                           settings.physics.backgroundPressure_Pa);
   for (std::size_t k = 0; k < fluid.position.size(); ++k) {
     if (fluid.pressure_Pa[k] != 0.0) {
-      s.rho[i] = s.rhoPred[i] = eos.density(fluid.pressure_Pa[k] + settings.physics.backgroundPressure_Pa);
+      s.rho()[i] = s.rhoPred()[i] = eos.density(fluid.pressure_Pa[k] + settings.physics.backgroundPressure_Pa);
       // Mass = density x the lattice cell, so m/rho is the volume a particle really has: with
       // m = rho0 dx^D the volumes disagree with the spacing by delta rho / rho, which the
       // pressure term turns into a spurious force of order (p / rho) grad(delta rho / rho).
-      s.m[i] = s.rho[i] * std::pow(dx, D);
+      s.m()[i] = s.rho()[i] * std::pow(dx, D);
     }
     place(fluid.position[k], &fluid.velocity[k]);
   }

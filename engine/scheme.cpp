@@ -54,20 +54,24 @@ std::vector<std::string> Scheme::passes() const {
   return p;
 }
 
+bool Scheme::uses(Field f) const {
+  switch (f) {
+    case Field::Energy:
+    case Field::EnergyRate: return energy;
+    case Field::Stress: return stress;
+    case Field::NoSlipVelocity: return laplacianViscosity;
+    case Field::TransportAcceleration:
+    case Field::TransportShift: return transportVelocity;
+    default: return !fieldInfo(f).optional;
+  }
+}
+
 std::vector<std::string> Scheme::fields() const {
-  std::vector<std::string> f = {"position", "velocity", "velocity_pred", "acceleration", "density",
-                                "density_pred", "density_rate", "pressure", "mass", "kind", "id"};
+  std::vector<std::string> f;
+  for (const FieldInfo& info : kFields)
+    if (uses(info.field)) f.emplace_back(info.name);
+  f.insert(f.end(), {"kind", "id"});
   if (walls) f.push_back("nearest_wall");
-  if (stress) f.push_back("stress");
-  if (laplacianViscosity) f.push_back("no_slip_velocity");
-  if (energy) {
-    f.push_back("energy");
-    f.push_back("energy_rate");
-  }
-  if (transportVelocity) {
-    f.push_back("transport_acceleration");
-    f.push_back("transport_shift");
-  }
   return f;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/fields.hpp"
 #include "engine/settings.hpp"
 
 namespace sph {
@@ -25,7 +26,9 @@ struct Scheme {
 
   /// Pass names in the order they run each step.
   std::vector<std::string> passes() const;
-  /// Names of the per-particle fields allocated.
+  /// Whether the scene allocates this field of the table (fields.hpp).
+  bool uses(Field f) const;
+  /// Names of the per-particle fields allocated: the table's it uses, then kind, id, nearest_wall.
   std::vector<std::string> fields() const;
 };
 

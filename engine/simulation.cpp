@@ -45,8 +45,8 @@ std::pair<std::array<double, D>, std::array<double, D>> gridBox(const ParticleSt
     hi[d] = settings.domain.max[d];
     if (settings.domain.periodic[d]) continue;
     for (Eigen::Index i = s.wallBegin(); i < s.size(); ++i) {
-      lo[d] = std::min(lo[d], s.x[d][i]);
-      hi[d] = std::max(hi[d], s.x[d][i]);
+      lo[d] = std::min(lo[d], s.x()[d][i]);
+      hi[d] = std::max(hi[d], s.x()[d][i]);
     }
   }
   return {lo, hi};
@@ -64,16 +64,8 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
       transportPressure_Pa_(transportBackgroundPressure(settings)),
       eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma,
            settings.physics.backgroundPressure_Pa) {
-  if (scheme_.stress) store_.activate(Field::Stress);
-  if (scheme_.laplacianViscosity) store_.activate(Field::NoSlipVelocity);
-  if (scheme_.energy) {
-    store_.activate(Field::Energy);
-    store_.activate(Field::EnergyRate);
-  }
-  if (scheme_.transportVelocity) {
-    store_.activate(Field::TransportAcceleration);
-    store_.activate(Field::TransportShift);
-  }
+  for (const FieldInfo& f : kFields)
+    if (scheme_.uses(f.field) && !store_.isActive(f.field)) store_.activate(f.field);
   const auto [lo, hi] = gridBox(store_, settings_);
   typename CellList<D>::Periodic periodic{};
   for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
@@ -162,14 +154,14 @@ void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Lapl
   if constexpr (kStress) {
     ScopedTimer t(times_.velocityGradient);
     if (scheme_.gradientCorrection)  // once a step, outside the loops
-      velocityGradientPass(store_, neighbours_, kernel, settings_.physics.viscosity_Pas, std::true_type{});
+      velocityGradientPass(store_, neighbours_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas}, std::true_type{});
     else
-      velocityGradientPass(store_, neighbours_, kernel, settings_.physics.viscosity_Pas);
+      velocityGradientPass(store_, neighbours_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas});
   }
   if constexpr (kStress) {
     if (scheme_.walls) {
       ScopedTimer t(times_.wallStress);
-      wallStressPass(store_, *cells_, kernel, settings_.physics.viscosity_Pas);
+      wallStressPass(store_, *cells_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas});
     }
   }
   if constexpr (Laplacian::enabled) {
@@ -223,10 +215,10 @@ inline bool Simulation<D>::wrapIntoDomain(Eigen::Index i) {
     if (box.periodic[d]) {
       // A step moves a particle far less than a period, so one shift brings it back.
       const double period = box.max[d] - box.min[d];
-      if (s.x[d][i] >= box.max[d]) s.x[d][i] -= period;
-      else if (s.x[d][i] < box.min[d]) s.x[d][i] += period;
+      if (s.x()[d][i] >= box.max[d]) s.x()[d][i] -= period;
+      else if (s.x()[d][i] < box.min[d]) s.x()[d][i] += period;
     }
-    const double xd = s.x[d][i];
+    const double xd = s.x()[d][i];
     // Written so that NaN counts as outside.
     if (!(xd >= box.min[d] && xd <= box.max[d])) inside = false;
   }
@@ -252,22 +244,22 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
 #pragma omp parallel for schedule(static) reduction(+ : outside) if (n >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < n; ++i) {
       for (int d = 0; d < D; ++d) {
-        const double a = s.dvdt[d][i];
-        const double vHalf = s.v[d][i] + half * a;
-        s.v[d][i] = vHalf;
+        const double a = s.dvdt()[d][i];
+        const double vHalf = s.v()[d][i] + half * a;
+        s.v()[d][i] = vHalf;
         if (transport) {
           // Adami et al.: v~_{n+1/2} = v_{n+1/2} + dt/2 a~_n; the particle drifts with v~.
-          s.vShift[d][i] = half * s.aTransport[d][i];
-          s.x[d][i] += dt * (vHalf + s.vShift[d][i]);
+          s.vShift()[d][i] = half * s.aTransport()[d][i];
+          s.x()[d][i] += dt * (vHalf + s.vShift()[d][i]);
         } else {
-          s.x[d][i] += dt * vHalf;
+          s.x()[d][i] += dt * vHalf;
         }
-        s.vPred[d][i] = vHalf + half * a;
+        s.vPred()[d][i] = vHalf + half * a;
       }
-      const double rhoHalf = s.rho[i] + half * s.drhodt[i];
-      s.rho[i] = rhoHalf;
-      s.rhoPred[i] = rhoHalf + half * s.drhodt[i];
-      if (energy) s.e[i] += half * s.dedt[i];
+      const double rhoHalf = s.rho()[i] + half * s.drhodt()[i];
+      s.rho()[i] = rhoHalf;
+      s.rhoPred()[i] = rhoHalf + half * s.drhodt()[i];
+      if (energy) s.e()[i] += half * s.dedt()[i];
       outside += wrapIntoDomain(i) ? 0 : 1;  // here, not in a serial pass of its own
     }
   }
@@ -278,9 +270,9 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
     const Eigen::Index m = s.nFluid;
 #pragma omp parallel for schedule(static) if (m >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < m; ++i) {
-      for (int d = 0; d < D; ++d) s.v[d][i] += half * s.dvdt[d][i];
-      s.rho[i] += half * s.drhodt[i];
-      if (energy) s.e[i] += half * s.dedt[i];
+      for (int d = 0; d < D; ++d) s.v()[d][i] += half * s.dvdt()[d][i];
+      s.rho()[i] += half * s.drhodt()[i];
+      if (energy) s.e()[i] += half * s.dedt()[i];
     }
   }
   time_s_ += dt;
@@ -290,13 +282,11 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
 
 template <int D>
 void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
-  for (int f = 0; f < static_cast<int>(Field::Count); ++f) {
-    const Field field = static_cast<Field>(f);
-    if (store.isActive(field) != store_.isActive(field))
-      throw std::invalid_argument("restore: field '" + std::string(kFieldNames[f]) + "' is " +
-                                  (store.isActive(field) ? "present" : "missing") +
+  for (const FieldInfo& f : kFields)
+    if (store.isActive(f.field) != store_.isActive(f.field))
+      throw std::invalid_argument("restore: field '" + std::string(f.name) + "' is " +
+                                  (store.isActive(f.field) ? "present" : "missing") +
                                   " in the saved state but the case's scheme says otherwise");
-  }
   if (store.nWall != store_.nWall || store.nDummy != store_.nDummy)
     throw std::invalid_argument("restore: the saved state has other walls than the case's scene");
   store_ = std::move(store);

@@ -33,8 +33,8 @@ StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   for (Eigen::Index i = 0; i < n; ++i) {
     double v2 = 0.0, a2 = 0.0;
     for (int d = 0; d < D; ++d) {
-      v2 += s.v[d][i] * s.v[d][i];
-      a2 += s.dvdt[d][i] * s.dvdt[d][i];
+      v2 += s.v()[d][i] * s.v()[d][i];
+      a2 += s.dvdt()[d][i] * s.dvdt()[d][i];
     }
     v2max = std::max(v2max, v2);
     a2max = std::max(a2max, a2);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -25,33 +26,6 @@ std::uint64_t fnv1a(const char* data, std::size_t n) {
     h *= 1099511628211ull;
   }
   return h;
-}
-
-/// The double arrays of one field (D components for vectors, 1 for scalars); const or not.
-template <class Store>
-auto arraysOf(Store& s, Field f) {
-  using Array = std::conditional_t<std::is_const_v<Store>, const Eigen::ArrayXd, Eigen::ArrayXd>;
-  std::vector<Array*> out;
-  auto all = [&](auto& arrays) { for (auto& a : arrays) out.push_back(&a); };
-  switch (f) {
-    case Field::Position: all(s.x); break;
-    case Field::Velocity: all(s.v); break;
-    case Field::VelocityPred: all(s.vPred); break;
-    case Field::Acceleration: all(s.dvdt); break;
-    case Field::Density: out.push_back(&s.rho); break;
-    case Field::DensityPred: out.push_back(&s.rhoPred); break;
-    case Field::DensityRate: out.push_back(&s.drhodt); break;
-    case Field::Pressure: out.push_back(&s.p); break;
-    case Field::Mass: out.push_back(&s.m); break;
-    case Field::Energy: out.push_back(&s.e); break;
-    case Field::EnergyRate: out.push_back(&s.dedt); break;
-    case Field::Stress: all(s.tau); break;
-    case Field::NoSlipVelocity: all(s.vNoSlip); break;
-    case Field::TransportAcceleration: all(s.aTransport); break;
-    case Field::TransportShift: all(s.vShift); break;
-    default: break;  // Kind and Id are not doubles
-  }
-  return out;
 }
 
 class Writer {
@@ -170,16 +144,16 @@ void writeCheckpoint(const fs::path& file, const std::string& resolvedToml, doub
   w.put<std::int64_t>(s.nWall);
   w.put<std::int64_t>(s.nDummy);
   const auto n = static_cast<std::size_t>(s.size());
+  auto written = [&](const FieldInfo& f) { return f.checkpoint && s.isActive(f.field); };
   std::uint32_t fieldCount = 0;
-  for (int f = 0; f < static_cast<int>(Field::Count); ++f)
-    if (s.isActive(static_cast<Field>(f)) && !arraysOf(s, static_cast<Field>(f)).empty()) ++fieldCount;
+  for (const FieldInfo& f : kFields) fieldCount += written(f) ? 1 : 0;
   w.put<std::uint32_t>(fieldCount);
-  for (int f = 0; f < static_cast<int>(Field::Count); ++f) {
-    const auto arrays = arraysOf(s, static_cast<Field>(f));
-    if (!s.isActive(static_cast<Field>(f)) || arrays.empty()) continue;
-    w.string(std::string(kFieldNames[f]));
+  for (const FieldInfo& f : kFields) {
+    if (!written(f)) continue;
+    const auto arrays = s.columns(f.field);
+    w.string(std::string(f.name));
     w.put<std::uint32_t>(static_cast<std::uint32_t>(arrays.size()));
-    for (const auto* a : arrays) w.bytes(a->data(), n * sizeof(double));
+    for (const auto& a : arrays) w.bytes(a.data(), n * sizeof(double));
   }
   w.bytes(s.kind.data(), n * sizeof(Kind));
   w.bytes(s.id.data(), n * sizeof(std::int64_t));
@@ -230,16 +204,14 @@ Checkpoint<D> readCheckpoint(const fs::path& file) {
   const auto fieldCount = r.get<std::uint32_t>();
   for (std::uint32_t k = 0; k < fieldCount; ++k) {
     const std::string name = r.string();
-    int f = 0;
-    while (f < static_cast<int>(Field::Count) && kFieldNames[f] != name) ++f;
-    if (f == static_cast<int>(Field::Count)) r.fail(fmt::format("unknown field '{}'", name));
-    const Field field = static_cast<Field>(f);
-    if (!s.isActive(field)) s.activate(field);
-    const auto arrays = arraysOf(s, field);
+    const auto info = std::find_if(kFields.begin(), kFields.end(), [&](const FieldInfo& f) { return f.name == name; });
+    if (info == kFields.end()) r.fail(fmt::format("unknown field '{}'", name));
+    if (!s.isActive(info->field)) s.activate(info->field);
+    const auto arrays = s.columns(info->field);
     const auto components = r.get<std::uint32_t>();
     if (components != arrays.size())
       r.fail(fmt::format("field '{}' has {} components, expected {}", name, components, arrays.size()));
-    for (auto* a : arrays) r.bytes(a->data(), n * sizeof(double));
+    for (auto& a : arrays) r.bytes(a.data(), n * sizeof(double));
   }
   r.bytes(s.kind.data(), n * sizeof(Kind));
   r.bytes(s.id.data(), n * sizeof(std::int64_t));

@@ -59,6 +59,24 @@ vtkNew<vtkSOADataArrayTemplate<double>> vectorView(const char* name, const std::
   return arr;
 }
 
+// A packed symmetric tensor (fields.hpp symIndex) as VTK's 6 components xx yy zz xy yz xz, in
+// place; in 2D the z components are `zeros`.
+template <int D>
+vtkNew<vtkSOADataArrayTemplate<double>> symTensorView(const char* name,
+                                                      const std::array<const double*, kMaxComponents>& a,
+                                                      const double* zeros, Eigen::Index n) {
+  constexpr int kVtkPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+  vtkNew<vtkSOADataArrayTemplate<double>> arr;
+  arr->SetName(name);
+  arr->SetNumberOfComponents(6);
+  for (int k = 0; k < 6; ++k) {
+    const int a0 = kVtkPairs[k][0], b0 = kVtkPairs[k][1];
+    const double* comp = (a0 < D && b0 < D) ? a[static_cast<std::size_t>(symIndex<D>(a0, b0))] : zeros;
+    arr->SetArray(k, const_cast<double*>(comp), n, /*updateMaxId=*/k == 0, /*save=*/true);
+  }
+  return arr;
+}
+
 // Collects the writer's error messages for the exception (and keeps them off stderr).
 struct VtkErrorCollector {
   std::string text;
@@ -96,7 +114,9 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
   vtkNew<vtkUnstructuredGrid> grid;
 
   vtkNew<vtkPoints> points;
-  points->SetData(vectorView<D>(nullptr, frame.x, zeros.data(), n));
+  std::array<const double*, D> x;
+  std::copy_n(frame.columns[static_cast<int>(Field::Position)].begin(), D, x.begin());
+  points->SetData(vectorView<D>(nullptr, x, zeros.data(), n));
   grid->SetPoints(points);
 
   vtkNew<vtkTypeInt32Array> offsets, connectivity;
@@ -112,13 +132,21 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
   grid->SetCells(VTK_VERTEX, cells);
 
   vtkPointData* pd = grid->GetPointData();
-  pd->AddArray(vectorView<D>("velocity", frame.v, zeros.data(), n));
-  pd->AddArray(scalarView("pressure", frame.p, n));
-  pd->AddArray(scalarView("density", frame.rho, n));
-  pd->AddArray(scalarView("mass", frame.m, n));
-  if (frame.e) pd->AddArray(scalarView("energy", frame.e, n));
-  if (frame.shift[0])  // v~ - v of the last drift (transport velocity on)
-    pd->AddArray(vectorView<D>("transport_shift", frame.shift, zeros.data(), n));
+  for (const FieldInfo& f : kFields) {
+    if (f.field == Field::Position || !frame.has(f.field)) continue;  // the points; or not in this frame
+    const auto& c = frame.columns[static_cast<int>(f.field)];
+    const std::string name(f.name);
+    switch (f.shape) {
+      case Shape::Scalar: pd->AddArray(scalarView(name.c_str(), c[0], n)); break;
+      case Shape::Vector: {
+        std::array<const double*, D> comps;
+        std::copy_n(c.begin(), D, comps.begin());
+        pd->AddArray(vectorView<D>(name.c_str(), comps, zeros.data(), n));
+        break;
+      }
+      case Shape::SymTensor: pd->AddArray(symTensorView<D>(name.c_str(), c, zeros.data(), n)); break;
+    }
+  }
 
   // Kind is a one-byte enum: its bytes are the uint8 values (char types may alias any object).
   static_assert(sizeof(Kind) == 1);
@@ -158,23 +186,17 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
 template <int D>
 FrameView<D> frameView(const ParticleStore<D>& store) {
   const Eigen::Index n = store.size();
-  assert(store.rho.size() == n && store.p.size() == n && store.m.size() == n &&
-         static_cast<Eigen::Index>(store.kind.size()) == n && static_cast<Eigen::Index>(store.id.size()) == n);
+  assert(static_cast<Eigen::Index>(store.kind.size()) == n && static_cast<Eigen::Index>(store.id.size()) == n);
   FrameView<D> f;
   f.size = n;
-  for (int d = 0; d < D; ++d) {
-    f.x[d] = store.x[d].data();
-    f.v[d] = store.v[d].data();
+  for (const FieldInfo& info : kFields) {
+    if (!info.vtu || !store.isActive(info.field)) continue;
+    const auto arrays = store.columns(info.field);
+    for (std::size_t k = 0; k < arrays.size(); ++k) {
+      assert(arrays[k].size() == n);
+      f.columns[static_cast<int>(info.field)][k] = arrays[k].data();
+    }
   }
-  f.p = store.p.data();
-  f.rho = store.rho.data();
-  f.m = store.m.data();
-  if (store.isActive(Field::Energy)) {
-    assert(store.e.size() == n);
-    f.e = store.e.data();
-  }
-  if (store.isActive(Field::TransportShift))
-    for (int d = 0; d < D; ++d) f.shift[d] = store.vShift[d].data();
   f.kind = store.kind.data();
   f.id = store.id.data();
   return f;
@@ -182,15 +204,16 @@ FrameView<D> frameView(const ParticleStore<D>& store) {
 
 template <int D>
 void FrameCopy<D>::assign(const ParticleStore<D>& store) {
-  x = store.x;  // Eigen and std::vector assignment reuse the buffers when the size is unchanged
-  v = store.v;
-  p = store.p;
-  rho = store.rho;
-  m = store.m;
-  if (store.isActive(Field::Energy)) e = store.e;
-  else e.resize(0);
-  if (store.isActive(Field::TransportShift)) shift = store.vShift;
-  else for (auto& a : shift) a.resize(0);
+  // Eigen and std::vector assignment reuse the buffers when the size is unchanged.
+  for (const FieldInfo& info : kFields) {
+    auto& copy = columns[static_cast<int>(info.field)];
+    if (!info.vtu || !store.isActive(info.field)) {
+      for (auto& a : copy) a.resize(0);
+      continue;
+    }
+    const auto arrays = store.columns(info.field);
+    for (std::size_t k = 0; k < arrays.size(); ++k) copy[k] = arrays[k];
+  }
   kind = store.kind;
   id = store.id;
 }
@@ -198,17 +221,10 @@ void FrameCopy<D>::assign(const ParticleStore<D>& store) {
 template <int D>
 FrameView<D> FrameCopy<D>::view() const {
   FrameView<D> f;
-  f.size = p.size();
-  for (int d = 0; d < D; ++d) {
-    f.x[d] = x[d].data();
-    f.v[d] = v[d].data();
-  }
-  f.p = p.data();
-  f.rho = rho.data();
-  f.m = m.data();
-  f.e = e.size() > 0 ? e.data() : nullptr;
-  if (shift[0].size() > 0)
-    for (int d = 0; d < D; ++d) f.shift[d] = shift[d].data();
+  f.size = static_cast<Eigen::Index>(id.size());
+  for (int field = 0; field < kFieldCount; ++field)
+    for (int k = 0; k < kMaxComponents; ++k)
+      if (columns[field][k].size() > 0) f.columns[field][k] = columns[field][k].data();
   f.kind = kind.data();
   f.id = id.data();
   return f;

@@ -19,26 +19,23 @@ enum class VtuCompression { None, LZ4 };
 template <int D>
 struct FrameView {
   Eigen::Index size = 0;
-  std::array<const double*, D> x{}, v{};  ///< position (m), velocity (m/s), per component
-  const double* p = nullptr;              ///< pressure (Pa)
-  const double* rho = nullptr;            ///< density (kg/m^3)
-  const double* m = nullptr;              ///< mass (kg)
-  const double* e = nullptr;              ///< specific internal energy (J/kg); null if not computed
-  std::array<const double*, D> shift{};   ///< transport shift v~ - v (m/s); null unless that option is on
+  /// Per field of the table (fields.hpp), its component arrays; null where the field is not
+  /// written to the VTU or not active.
+  std::array<std::array<const double*, kMaxComponents>, kFieldCount> columns{};
   const Kind* kind = nullptr;
   const std::int64_t* id = nullptr;
+
+  bool has(Field f) const { return columns[static_cast<int>(f)][0] != nullptr; }
 };
 
 template <int D>
 FrameView<D> frameView(const ParticleStore<D>& store);
 
-/// An owned copy of just a frame's arrays: what the run loop keeps of the last good state for a
-/// failure report (about half of a ParticleStore: no predicted fields, rates or stress).
+/// An owned copy of just a frame's arrays (the fields written to the VTU): what the run loop
+/// keeps of the last good state for a failure report.
 template <int D>
 struct FrameCopy {
-  std::array<Eigen::ArrayXd, D> x, v;
-  Eigen::ArrayXd p, rho, m, e;  ///< e empty if the store has no energy
-  std::array<Eigen::ArrayXd, D> shift;  ///< empty unless the store has the transport shift
+  std::array<std::array<Eigen::ArrayXd, kMaxComponents>, kFieldCount> columns;  ///< empty: not in the frame
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
 
@@ -47,8 +44,9 @@ struct FrameCopy {
   FrameView<D> view() const;
 };
 
-/// Point data written: velocity (3 comps, z = 0 in 2D), pressure, density, mass, kind (uint8),
-/// id (int64), energy and transport_shift (3 comps) when the frame has them. Points are 3D (z = 0 in 2D).
+/// Point data written: the fields of the table marked vtu, in table order, under their table
+/// names (vectors as 3 components, z = 0 in 2D; symmetric tensors as VTK's 6, xx yy zz xy yz xz),
+/// then kind (uint8), id (int64) and health_flag. Points are the positions, 3D (z = 0 in 2D).
 /// The file is written atomically (temporary name, then rename).
 /// @param healthFlag  if not empty (one entry per particle), also written as the uint8 array
 ///                    "health_flag": 1 marks the particles the health monitor found at fault.

@@ -12,7 +12,7 @@ template <int D>
 void equationOfStatePass(ParticleStore<D>& s, const kernels::Tait& eos) {
   const Eigen::Index n = s.nFluid;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
-  for (Eigen::Index i = 0; i < n; ++i) s.p[i] = eos.pressure(s.rhoPred[i]);
+  for (Eigen::Index i = 0; i < n; ++i) s.p()[i] = eos.pressure(s.rhoPred()[i]);
 }
 
 }  // namespace sph

@@ -62,7 +62,7 @@ inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSid
     if constexpr (Terms::continuity) {
       double vx = 0.0;
       for (int d = 0; d < D; ++d) vx += v_ij[d] * x_ij[d];
-      t.continuity = s.m[j] * vx * gf;
+      t.continuity = s.m()[j] * vx * gf;
     }
     if constexpr (Terms::energy) {
       // A fluid pair's dissipated work is split between its two particles (the -1/2 below); a
@@ -72,14 +72,14 @@ inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSid
     }
   } else {
     double vx = 0.0;
-    for (int d = 0; d < D; ++d) vx += (si.v[d] - s.vPred[d][j]) * x_ij[d];
-    t.continuity = s.m[j] * vx * gf;
+    for (int d = 0; d < D; ++d) vx += (si.v[d] - s.vPred()[d][j]) * x_ij[d];
+    t.continuity = s.m()[j] * vx * gf;
   }
   if constexpr (Terms::continuity && Diffusion::enabled) {
     if (j < s.nFluid) {  // fluid-fluid pairs only
       double gx = 0.0;
       for (int d = 0; d < D; ++d) gx += gravity_ms2[d] * x_ij[d];
-      t.diffusion = diffusion.pairRate(s.rhoPred[j] - si.rho, gx, r * r, gf) * s.m[j] / s.rhoPred[j];
+      t.diffusion = diffusion.pairRate(s.rhoPred()[j] - si.rho, gx, r * r, gf) * s.m()[j] / s.rhoPred()[j];
     }
   }
   return t;
@@ -118,11 +118,11 @@ inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, con
   if constexpr (Terms::momentum) {
     for (int d = 0; d < D; ++d) {
       if constexpr (Terms::gravity) sums.acc[d] += gravity_ms2[d];
-      s.dvdt[d][i] = sums.acc[d];
+      s.dvdt()[d][i] = sums.acc[d];
     }
   }
-  if constexpr (Terms::continuity) s.drhodt[i] = sums.drho;
-  if constexpr (Terms::energy) s.dedt[i] = -0.5 * sums.work;
+  if constexpr (Terms::continuity) s.drhodt()[i] = sums.drho;
+  if constexpr (Terms::energy) s.dedt()[i] = -0.5 * sums.work;
 }
 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself.

@@ -24,10 +24,10 @@ struct PairSide {
 template <int D>
 inline PairSide<D> loadSide(const ParticleStore<D>& s, Eigen::Index i) {
   PairSide<D> side;
-  for (int d = 0; d < D; ++d) side.v[d] = s.vPred[d][i];
-  side.rho = s.rhoPred[i];
+  for (int d = 0; d < D; ++d) side.v[d] = s.vPred()[d][i];
+  side.rho = s.rhoPred()[i];
   side.invRho2 = 1.0 / (side.rho * side.rho);
-  side.pOverRho2 = s.p[i] * side.invRho2;
+  side.pOverRho2 = s.p()[i] * side.invRho2;
   return side;
 }
 
@@ -37,29 +37,29 @@ inline std::array<double, D> pairForce(const ParticleStore<D>& s, const PairSide
                                        const std::array<double, D>& x_ij, double gradFactor,
                                        const Viscosity& visc, std::array<double, D>& v_ij,
                                        const Laplacian& laplacian = {}) {
-  const double rho_j = s.rhoPred[j];
+  const double rho_j = s.rhoPred()[j];
   const double invRho2_j = 1.0 / (rho_j * rho_j);
   double vx = 0.0, r2 = 0.0;
   for (int d = 0; d < D; ++d) {
-    v_ij[d] = si.v[d] - s.vPred[d][j];
+    v_ij[d] = si.v[d] - s.vPred()[d][j];
     vx += v_ij[d] * x_ij[d];
     r2 += x_ij[d] * x_ij[d];
   }
   // Isotropic part: -(p_i/rho_i^2 + p_j/rho_j^2) - Pi_ij.
-  double iso = -(si.pOverRho2 + s.p[j] * invRho2_j);
+  double iso = -(si.pOverRho2 + s.p()[j] * invRho2_j);
   if constexpr (Viscosity::enabled) iso -= visc.pi(vx, r2, 0.5 * (si.rho + rho_j));
-  const double mj = s.m[j];
+  const double mj = s.m()[j];
   std::array<double, D> F;
   for (int a = 0; a < D; ++a) F[a] = iso * x_ij[a];
   if constexpr (Laplacian::enabled) {
     // The no-slip velocities: equal to vPred for fluid, mirrored through the wall for boundaries.
     const double c = laplacian.factor(r2, si.rho, rho_j);
-    for (int a = 0; a < D; ++a) F[a] += c * (s.vNoSlip[a][i] - s.vNoSlip[a][j]);
+    for (int a = 0; a < D; ++a) F[a] += c * (s.vNoSlip()[a][i] - s.vNoSlip()[a][j]);
   }
   if constexpr (kStress) {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b)
-        F[a] += (stressComponent(s, i, a, b) * si.invRho2 + stressComponent(s, j, a, b) * invRho2_j) *
+        F[a] += (s.tau()[symIndex<D>(a, b)][i] * si.invRho2 + s.tau()[symIndex<D>(a, b)][j] * invRho2_j) *
                 x_ij[b];
   }
   for (int a = 0; a < D; ++a) F[a] *= mj * gradFactor;

@@ -64,7 +64,7 @@ class ParticleShifting {
 #pragma omp parallel for schedule(static) reduction(max : uMax2) if (n >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < n; ++i) {
       double u2 = 0.0;
-      for (int d = 0; d < D; ++d) u2 += s.v[d][i] * s.v[d][i];
+      for (int d = 0; d < D; ++d) u2 += s.v()[d][i] * s.v()[d][i];
       uMax2 = std::max(uMax2, u2);
     }
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
@@ -143,7 +143,7 @@ class ParticleShifting {
     }
 #pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
     for (Eigen::Index i = 0; i < n; ++i)
-      for (int d = 0; d < D; ++d) s.x[d][i] += shift_[d][i];
+      for (int d = 0; d < D; ++d) s.x()[d][i] += shift_[d][i];
   }
 
  private:
@@ -163,7 +163,7 @@ class ParticleShifting {
   template <class Kernel>
   static PairTerms pairTerms(const ParticleStore<D>& s, Eigen::Index j, double r, const Kernel& kernel,
                              double wDx, double xSquared) {
-    const double gf = kernel.gradFactor(r) * (s.m[j] / s.rhoPred[j]);  // walls carry theirs in rhoPred only
+    const double gf = kernel.gradFactor(r) * (s.m()[j] / s.rhoPred()[j]);  // walls carry theirs in rhoPred only
     const double ratio = kernel.W(r) / wDx;
     const double ratio2 = ratio * ratio;
     return {(1.0 + kTensileR * ratio2 * ratio2) * gf, xSquared * gf};

@@ -21,33 +21,33 @@ void transportStressPass(ParticleStore<D>& s, const Neighbours& neighbours, cons
   // A_j^ab = rho_j v_j^a dv_j^b, formed inside the pair loop from the stored fields (no array).
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double rho_i = s.rhoPred[i];
-    const double vol_i = s.m[i] / rho_i;
+    const double rho_i = s.rhoPred()[i];
+    const double vol_i = s.m()[i] / rho_i;
     std::array<double, D> vi, dvi;
     for (int d = 0; d < D; ++d) {
-      vi[d] = s.vPred[d][i];
-      dvi[d] = s.vShift[d][i];
+      vi[d] = s.vPred()[d][i];
+      dvi[d] = s.vShift()[d][i];
     }
     std::array<double, D> acc{};
     double drho = 0.0;
     neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       const double gf = kernel.gradFactor(r);
-      const double rho_j = s.rhoPred[j];
-      const double vol_j = s.m[j] / rho_j;
+      const double rho_j = s.rhoPred()[j];
+      const double vol_j = s.m()[j] / rho_j;
       // (A_i + A_j) . x_ij: A^ab x^b = rho v^a (dv . x)
       double dvx_i = 0.0, dvx_j = 0.0, ddvx = 0.0;
       for (int d = 0; d < D; ++d) {
         dvx_i += dvi[d] * x_ij[d];
-        dvx_j += s.vShift[d][j] * x_ij[d];
-        ddvx += (dvi[d] - s.vShift[d][j]) * x_ij[d];
+        dvx_j += s.vShift()[d][j] * x_ij[d];
+        ddvx += (dvi[d] - s.vShift()[d][j]) * x_ij[d];
       }
       const double w = 0.5 * (vol_i * vol_i + vol_j * vol_j) * gf;
-      for (int a = 0; a < D; ++a) acc[a] += w * (rho_i * vi[a] * dvx_i + rho_j * s.vPred[a][j] * dvx_j);
-      drho += s.m[j] * ddvx * gf;
+      for (int a = 0; a < D; ++a) acc[a] += w * (rho_i * vi[a] * dvx_i + rho_j * s.vPred()[a][j] * dvx_j);
+      drho += s.m()[j] * ddvx * gf;
     });
-    const double invMass = 1.0 / s.m[i];
-    for (int a = 0; a < D; ++a) s.dvdt[a][i] += invMass * acc[a];
-    s.drhodt[i] += drho;
+    const double invMass = 1.0 / s.m()[i];
+    for (int a = 0; a < D; ++a) s.dvdt()[a][i] += invMass * acc[a];
+    s.drhodt()[i] += drho;
   }
 }
 

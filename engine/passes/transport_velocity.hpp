@@ -22,17 +22,17 @@ void transportAccelerationPass(ParticleStore<D>& s, const Neighbours& neighbours
   const Eigen::Index n = s.nFluid;
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double vi = s.m[i] / s.rhoPred[i];
+    const double vi = s.m()[i] / s.rhoPred()[i];
     const double vi2 = vi * vi;
     std::array<double, D> sum{};
     neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-      const double vj = s.m[j] / s.rhoPred[j];
+      const double vj = s.m()[j] / s.rhoPred()[j];
       // dW/dr e_ij = grad_i W_ij = gradFactor(r) x_ij
       const double f = (vi2 + vj * vj) * kernel.gradFactor(r);
       for (int d = 0; d < D; ++d) sum[d] += f * x_ij[d];
     });
-    const double scale = -backgroundPressure_Pa / s.m[i];
-    for (int d = 0; d < D; ++d) s.aTransport[d][i] = scale * sum[d];
+    const double scale = -backgroundPressure_Pa / s.m()[i];
+    for (int d = 0; d < D; ++d) s.aTransport()[d][i] = scale * sum[d];
   }
 }
 

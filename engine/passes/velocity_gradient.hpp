@@ -1,8 +1,9 @@
 #pragma once
 /// @file velocity_gradient.hpp
-/// @brief velocityGradientPass: velocity gradient and Newtonian deviatoric stress (seed eqs. 8-9,
-/// indices made consistent; physics notes section 2):
-///   k_i^ab = sum_j (m_j / rho_j) (v_j^a - v_i^a) dW_ij/dx_i^b,   tau_i = eta (k_i + k_i^T)
+/// @brief velocityGradientPass: the velocity gradient of each fluid particle (seed eq. 9, indices
+/// made consistent; physics notes section 2), handed to the constitutive law (laws/), which turns it
+/// into the deviatoric stress (seed eq. 8 for the Newtonian law):
+///   k_i^ab = sum_j (m_j / rho_j) (v_j^a - v_i^a) dW_ij/dx_i^b,   law(i, L_i = k_i)
 /// Wall and dummy particles take part with zero velocity (no-slip). Their own tau comes from
 /// wallStressPass (wall_stress.hpp).
 /// With Correct = std::true_type (numerics.gradient_correction) k_i is renormalised (Bonet & Lok
@@ -10,7 +11,7 @@
 /// on a lattice L is not I (cubic spline, h = 1.3 dx: 1.0105 I), so the plain gradient, and with
 /// the momentum divergence the viscous force, comes out about 1% (2%) too strong. Where L is
 /// nearly singular (a free-surface particle with few neighbours) the plain gradient is kept.
-/// Reads x, vPred, m, rhoPred; writes tau (fluid range).
+/// Reads x, vPred, m, rhoPred; writes what the law writes (tau for the Newtonian law; fluid range).
 #include <Eigen/Dense>
 
 #include <omp.h>
@@ -21,6 +22,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/passes/pair_terms_sum.hpp"
+#include "engine/laws/newtonian.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -57,9 +59,9 @@ inline GradientPairTerms<D, kCorrect> gradientPairTerms(const ParticleStore<D>& 
                                                         const std::array<double, D>& x_ij, double r,
                                                         const Kernel& kernel) {
   GradientPairTerms<D, kCorrect> t;
-  const double f = kernel.gradFactor(r) * s.m[j] / s.rhoPred[j];
+  const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];
   for (int a = 0; a < D; ++a) {
-    const double dv = s.vPred[a][j] - s.vPred[a][i];
+    const double dv = s.vPred()[a][j] - s.vPred()[a][i];
     for (int b = 0; b < D; ++b) t.k[a][b] = dv * x_ij[b] * f;
   }
   if constexpr (kCorrect)
@@ -71,9 +73,9 @@ inline GradientPairTerms<D, kCorrect> gradientPairTerms(const ParticleStore<D>& 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself; both visit
 /// the same pairs in the same order. Over the list the pair terms of each block are computed in
 /// SIMD lanes, then added in order (pair_terms_sum.hpp).
-template <int D, class Neighbours, class Kernel, class Correct = std::false_type>
+template <int D, class Neighbours, class Kernel, class Law, class Correct = std::false_type>
 void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
-                          double viscosity_Pas, Correct = {}) {
+                          const Law& law, Correct = {}) {
   using Mat = Eigen::Matrix<double, D, D>;
   constexpr bool kCorrect = Correct::value;
   // A full neighbourhood has L = I (det 1); below a tenth of a half-space's det the fluid is too sparse.
@@ -86,40 +88,17 @@ void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, con
           s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
             return gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel);
           });
-      auto& k = sums.k;
+      Mat L;  // the velocity gradient, L_ab = dv_a/dx_b
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) L(a, b) = sums.k[a][b];
       if constexpr (Correct::value) {
-        Mat L;
+        Mat M;
         for (int a = 0; a < D; ++a)
-          for (int b = 0; b < D; ++b) L(a, b) = sums.L[a][b];
-        if (L.determinant() > minDet) {
-          Mat raw;
-          for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b) raw(a, b) = k[a][b];
-          const Mat corrected = raw * L.inverse();
-          for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b) k[a][b] = corrected(a, b);
-        }
+          for (int b = 0; b < D; ++b) M(a, b) = sums.L[a][b];
+        if (M.determinant() > minDet) L = (L * M.inverse()).eval();
       }
-      // Stress components in store order: diagonal first, then xy (2D) or xy, xz, yz (3D).
-      for (int a = 0; a < D; ++a) s.tau[a][i] = 2.0 * viscosity_Pas * k[a][a];
-      s.tau[D][i] = viscosity_Pas * (k[0][1] + k[1][0]);
-      if constexpr (D == 3) {
-        s.tau[4][i] = viscosity_Pas * (k[0][2] + k[2][0]);
-        s.tau[5][i] = viscosity_Pas * (k[1][2] + k[2][1]);
-      }
+      law.apply(s, i, L);
     }
-  }
-}
-
-/// tau^ab of particle i from the packed symmetric storage.
-template <int D>
-inline double stressComponent(const ParticleStore<D>& s, Eigen::Index i, int a, int b) {
-  if (a == b) return s.tau[a][i];
-  if constexpr (D == 2) {
-    return s.tau[2][i];
-  } else {
-    const int ab = a + b;  // (0,1) -> 1, (0,2) -> 2, (1,2) -> 3
-    return s.tau[2 + ab][i];
   }
 }
 

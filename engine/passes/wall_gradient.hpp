@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <span>
 
 #include "engine/cell_list.hpp"
 #include "engine/particle_store.hpp"
@@ -29,18 +30,18 @@ struct WallGradientSums {
 /// velocity) or vPred (that plus a slip, where wall_slip.hpp set one).
 template <int D, class Kernel>
 WallGradientSums<D> wallGradientSums(const ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                                     Eigen::Index w, const std::array<Eigen::ArrayXd, D>& wallVelocity) {
+                                     Eigen::Index w, std::span<const Eigen::ArrayXd, D> wallVelocity) {
   std::array<double, D> vWall;
   for (int a = 0; a < D; ++a) vWall[a] = wallVelocity[a][w];
   WallGradientSums<D> out;
   const Eigen::Index nFluid = s.nFluid;
   cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
     if (f >= nFluid) return;
-    const double g = kernel.gradFactor(r) * s.m[f] / s.rhoPred[f];
+    const double g = kernel.gradFactor(r) * s.m()[f] / s.rhoPred()[f];
     for (int a = 0; a < D; ++a) {
       out.c(a) += x_wf[a] * g;
       for (int b = 0; b < D; ++b) {
-        out.k(a, b) += (s.vPred[a][f] - vWall[a]) * x_wf[b] * g;
+        out.k(a, b) += (s.vPred()[a][f] - vWall[a]) * x_wf[b] * g;
         out.L(a, b) -= x_wf[a] * x_wf[b] * g;  // x_f - x_w = -x_wf
       }
     }

@@ -28,20 +28,20 @@ void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
     cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
       if (f >= nFluid) return;  // only fluid carries information to the wall
       const double W = kernel.W(r);
-      sumPW += s.p[f] * W;
+      sumPW += s.p()[f] * W;
       sumW += W;
       double gx = 0.0;
       for (int d = 0; d < D; ++d) gx += gravity_ms2[d] * x_wf[d];
-      hydro += s.rhoPred[f] * gx * W;
+      hydro += s.rhoPred()[f] * gx * W;
     });
     double p_w = sumW > 0.0 ? (sumPW + hydro) / sumW : 0.0;
     if (clampNegative) p_w = std::max(p_w, 0.0);
-    s.p[w] = p_w;
-    s.rhoPred[w] = eos.density(p_w);
+    s.p()[w] = p_w;
+    s.rhoPred()[w] = eos.density(p_w);
   }
   copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
-    s.p[d] = s.p[w];
-    s.rhoPred[d] = s.rhoPred[w];
+    s.p()[d] = s.p()[w];
+    s.rhoPred()[d] = s.rhoPred()[w];
   });
 }
 

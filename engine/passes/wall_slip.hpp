@@ -50,7 +50,7 @@ class WallSlip {
     const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
 #pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
     for (Eigen::Index w = begin; w < end; ++w) {
-      const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.v);
+      const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.v());
       Vec slip = Vec::Zero();
       const Vec& n = normals_[static_cast<std::size_t>(w - begin)];
       if (sums.trusted()) {
@@ -61,10 +61,10 @@ class WallSlip {
         const double denominator = 1.0 + lambda_ * b;
         if (denominator > 0.0) slip = lambda_ * tangential / denominator;
       }
-      for (int a = 0; a < D; ++a) s.vPred[a][w] = s.v[a][w] + slip(a);
+      for (int a = 0; a < D; ++a) s.vPred()[a][w] = s.v()[a][w] + slip(a);
     }
     copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
-      for (int a = 0; a < D; ++a) s.vPred[a][d] = s.v[a][d] + (s.vPred[a][w] - s.v[a][w]);
+      for (int a = 0; a < D; ++a) s.vPred()[a][d] = s.v()[a][d] + (s.vPred()[a][w] - s.v()[a][w]);
     });
   }
 
@@ -79,7 +79,7 @@ class WallSlip {
       const Eigen::Index d = s.dummyBegin() + static_cast<Eigen::Index>(k);
       const Eigen::Index w = s.wallBegin() + s.nearestWall[k];
       Vec step;
-      for (int a = 0; a < D; ++a) step(a) = s.x[a][w] - s.x[a][d];
+      for (int a = 0; a < D; ++a) step(a) = s.x()[a][w] - s.x()[a][d];
       const double len = step.norm();
       if (len > 0.0) normals_[static_cast<std::size_t>(s.nearestWall[k])] += step / len;
     }

@@ -16,7 +16,7 @@ namespace sph {
 template <int D, class Kernel>
 void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
   const Eigen::Index nFluid = s.nFluid, n = s.size();
-  for (int d = 0; d < D; ++d) s.vNoSlip[d].head(nFluid) = s.vPred[d].head(nFluid);
+  for (int d = 0; d < D; ++d) s.vNoSlip()[d].head(nFluid) = s.vPred()[d].head(nFluid);
 #pragma omp parallel for schedule(static) if (n - nFluid >= kMinParallelNeighbour)
   for (Eigen::Index b = nFluid; b < n; ++b) {
     std::array<double, D> sumVW{};
@@ -24,11 +24,11 @@ void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
     cells.forEachNeighbor(s, b, [&](Eigen::Index f, const std::array<double, D>&, double r) {
       if (f >= nFluid) return;
       const double W = kernel.W(r);
-      for (int d = 0; d < D; ++d) sumVW[d] += s.vPred[d][f] * W;
+      for (int d = 0; d < D; ++d) sumVW[d] += s.vPred()[d][f] * W;
       sumW += W;
     });
     for (int d = 0; d < D; ++d)
-      s.vNoSlip[d][b] = sumW > 0.0 ? 2.0 * s.vPred[d][b] - sumVW[d] / sumW : s.vPred[d][b];
+      s.vNoSlip()[d][b] = sumW > 0.0 ? 2.0 * s.vPred()[d][b] - sumVW[d] / sumW : s.vPred()[d][b];
   }
 }
 

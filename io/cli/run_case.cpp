@@ -46,7 +46,7 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
     // The lattice only approximates a curved shape: say by how much (a disc's area error is of
     // first order in dx with the default radius_margin; cases/README.md).
     double sampled = 0.0, shapes = 0.0;
-    for (Eigen::Index i = 0; i < s.nFluid; ++i) sampled += s.m[i] / s.rho[i];
+    for (Eigen::Index i = 0; i < s.nFluid; ++i) sampled += s.m()[i] / s.rho()[i];
     for (const FluidBlock& b : st.fluids) {
       if (b.shape == FluidBlock::Shape::Ball) {
         shapes += D == 2 ? M_PI * b.radius_m * b.radius_m : 4.0 / 3.0 * M_PI * std::pow(b.radius_m, 3);
@@ -196,7 +196,7 @@ class RunLoop {
     lastGoodVmax_ms_ = 0.0;
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
       double v2 = 0.0;
-      for (int d = 0; d < D; ++d) v2 += s.v[d][i] * s.v[d][i];
+      for (int d = 0; d < D; ++d) v2 += s.v()[d][i] * s.v()[d][i];
       lastGoodVmax_ms_ = std::max(lastGoodVmax_ms_, std::sqrt(v2));
     }
     lastGoodTime_s_ = sim_.time();

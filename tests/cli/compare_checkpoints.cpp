@@ -5,6 +5,7 @@
 // more, at the time it stopped.
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <exception>
 
 #include "io/checkpoint.hpp"
@@ -35,26 +36,12 @@ int compare(const char* fa, const char* fb) {
   if (s.id != t.id) return differ("particle ids / order");
   if (s.kind != t.kind) return differ("kinds");
   if (s.nearestWall != t.nearestWall) return differ("nearest-wall map");
-  for (int f = 0; f < static_cast<int>(Field::Count); ++f)
-    if (s.isActive(static_cast<Field>(f)) != t.isActive(static_cast<Field>(f))) return differ("active fields");
-  for (int d = 0; d < D; ++d) {
-    if (!sameBits(s.x[d], t.x[d])) return differ("position");
-    if (!sameBits(s.v[d], t.v[d])) return differ("velocity");
-    if (!sameBits(s.vPred[d], t.vPred[d])) return differ("predicted velocity");
-    if (!sameBits(s.dvdt[d], t.dvdt[d])) return differ("acceleration");
-    if (!sameBits(s.vNoSlip[d], t.vNoSlip[d])) return differ("no-slip velocity");
-    if (!sameBits(s.aTransport[d], t.aTransport[d])) return differ("transport acceleration");
-    if (!sameBits(s.vShift[d], t.vShift[d])) return differ("transport shift");
+  for (const FieldInfo& f : kFields) {  // every field of the table, allocated or not
+    if (s.isActive(f.field) != t.isActive(f.field)) return differ("active fields");
+    const auto as = s.columns(f.field), bs = t.columns(f.field);
+    for (std::size_t k = 0; k < as.size(); ++k)
+      if (!sameBits(as[k], bs[k])) return differ(std::string(f.name).c_str());
   }
-  for (std::size_t k = 0; k < s.tau.size(); ++k)
-    if (!sameBits(s.tau[k], t.tau[k])) return differ("stress");
-  if (!sameBits(s.rho, t.rho)) return differ("density");
-  if (!sameBits(s.rhoPred, t.rhoPred)) return differ("predicted density");
-  if (!sameBits(s.drhodt, t.drhodt)) return differ("density rate");
-  if (!sameBits(s.p, t.p)) return differ("pressure");
-  if (!sameBits(s.m, t.m)) return differ("mass");
-  if (!sameBits(s.e, t.e)) return differ("energy");
-  if (!sameBits(s.dedt, t.dedt)) return differ("energy rate");
   std::printf("checkpoints hold the same state bit for bit: step %ld, t = %.17g s, %ld particles\n", a.steps,
               a.time_s, static_cast<long>(s.size()));
   return 0;

@@ -52,8 +52,8 @@ void expectNaiveMomentumMatches(long fluidParticles) {
     const Eigen::Index i = order[k];
     if (i >= sc.store.nFluid) continue;
     for (int d = 0; d < D; ++d) {
-      maxA = std::max(maxA, std::abs(sc.store.dvdt[d][i]));
-      maxDiff = std::max(maxDiff, std::abs(naive.particles()[k].a[d] - sc.store.dvdt[d][i]));
+      maxA = std::max(maxA, std::abs(sc.store.dvdt()[d][i]));
+      maxDiff = std::max(maxDiff, std::abs(naive.particles()[k].a[d] - sc.store.dvdt()[d][i]));
     }
   }
   EXPECT_GT(maxA, 1.0);  // pressure, stress and gravity really act

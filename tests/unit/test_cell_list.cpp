@@ -21,7 +21,7 @@ ParticleStore<D> storeFrom(const std::vector<std::array<double, D>>& points) {
   ParticleStore<D> s;
   s.resize(static_cast<Eigen::Index>(points.size()), 0, 0);
   for (std::size_t i = 0; i < points.size(); ++i)
-    for (int d = 0; d < D; ++d) s.x[d][static_cast<Eigen::Index>(i)] = points[i][d];
+    for (int d = 0; d < D; ++d) s.x()[d][static_cast<Eigen::Index>(i)] = points[i][d];
   return s;
 }
 
@@ -32,7 +32,7 @@ std::set<std::pair<long, long>> brutePairs(const ParticleStore<D>& s, double cut
     for (Eigen::Index j = 0; j < s.size(); ++j) {
       if (i == j) continue;
       double r2 = 0;
-      for (int d = 0; d < D; ++d) r2 += (s.x[d][i] - s.x[d][j]) * (s.x[d][i] - s.x[d][j]);
+      for (int d = 0; d < D; ++d) r2 += (s.x()[d][i] - s.x()[d][j]) * (s.x()[d][i] - s.x()[d][j]);
       if (r2 < cutoff * cutoff) pairs.insert({i, j});
     }
   return pairs;
@@ -45,7 +45,7 @@ std::set<std::pair<long, long>> cellPairs(const ParticleStore<D>& s, const CellL
     cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
-        EXPECT_DOUBLE_EQ(x_ij[d], s.x[d][i] - s.x[d][j]);
+        EXPECT_DOUBLE_EQ(x_ij[d], s.x()[d][i] - s.x()[d][j]);
         r2 += x_ij[d] * x_ij[d];
       }
       EXPECT_DOUBLE_EQ(r, std::sqrt(r2));
@@ -142,7 +142,7 @@ std::map<std::pair<long, long>, std::array<double, D>> bruteImagePairs(
       std::array<double, D> x{};
       double r2 = 0;
       for (int d = 0; d < D; ++d) {
-        x[d] = s.x[d][i] - s.x[d][j];
+        x[d] = s.x()[d][i] - s.x()[d][j];
         if (periodic[d]) x[d] -= period[d] * std::round(x[d] / period[d]);
         r2 += x[d] * x[d];
       }

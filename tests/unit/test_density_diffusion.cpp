@@ -37,7 +37,7 @@ struct Block {
     b.max = {24 * kDx, 24 * kDx, 0.0};
     st.fluids.push_back(b);
     s = buildScene<2>(st);
-    for (Eigen::Index i = 0; i < s.nFluid; ++i) s.rho[i] = s.rhoPred[i] = kRho0;
+    for (Eigen::Index i = 0; i < s.nFluid; ++i) s.rho()[i] = s.rhoPred()[i] = kRho0;
     cells.build(s);
   }
   /// drho/dt of the diffusion alone (v = 0), with gravity g.
@@ -50,7 +50,7 @@ struct Block {
     Eigen::Index best = 0;
     double d2best = 1e9;
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      const double d2 = std::pow(s.x[0][i] - 12 * kDx, 2) + std::pow(s.x[1][i] - 12 * kDx, 2);
+      const double d2 = std::pow(s.x()[0][i] - 12 * kDx, 2) + std::pow(s.x()[1][i] - 12 * kDx, 2);
       if (d2 < d2best) { d2best = d2; best = i; }
     }
     return best;
@@ -62,22 +62,22 @@ struct Block {
 TEST(DensityDiffusion, UniformDensityIsLeftAlone) {
   Block b;
   b.rates(b.diffusion);
-  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) EXPECT_EQ(b.s.drhodt[i], 0.0) << i;  // psi_ij = 0 exactly
+  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) EXPECT_EQ(b.s.drhodt()[i], 0.0) << i;  // psi_ij = 0 exactly
 }
 
 TEST(DensityDiffusion, MovesDensityFromABumpAndConservesIt) {
   Block b;
   const Eigen::Index c = b.centre();
-  b.s.rho[c] = b.s.rhoPred[c] = 1.01 * kRho0;
+  b.s.rho()[c] = b.s.rhoPred()[c] = 1.01 * kRho0;
   b.rates(b.diffusion);
-  EXPECT_LT(b.s.drhodt[c], 0.0);
+  EXPECT_LT(b.s.drhodt()[c], 0.0);
   double sumVRate = 0.0, sumAbs = 0.0;
   int raised = 0;
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i) {
-    const double V = b.s.m[i] / b.s.rhoPred[i];
-    sumVRate += V * b.s.drhodt[i];
-    sumAbs += std::abs(V * b.s.drhodt[i]);
-    if (i != c && b.s.drhodt[i] > 0.0) ++raised;
+    const double V = b.s.m()[i] / b.s.rhoPred()[i];
+    sumVRate += V * b.s.drhodt()[i];
+    sumAbs += std::abs(V * b.s.drhodt()[i]);
+    if (i != c && b.s.drhodt()[i] > 0.0) ++raised;
   }
   EXPECT_GT(raised, 8);  // the 2.6 dx support holds 20 neighbours
   // Antisymmetric pair terms cancel to round-off: 1e-12 of the gross flow is ~1e4 ulps of slack
@@ -90,12 +90,12 @@ TEST(DensityDiffusion, SmoothsAPerturbationAway) {
   // A checkerboard-like noise of +-0.5% in the middle of the block (an odd-even mode, the kind
   // of density noise WCSPH produces).
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i) {
-    const long ix = std::lround(b.s.x[0][i] / kDx), iy = std::lround(b.s.x[1][i] / kDx);
-    if (ix > 6 && ix < 18 && iy > 6 && iy < 18) b.s.rho[i] = b.s.rhoPred[i] = kRho0 * (1 + 0.005 * (((ix + iy) % 2) ? 1 : -1));
+    const long ix = std::lround(b.s.x()[0][i] / kDx), iy = std::lround(b.s.x()[1][i] / kDx);
+    if (ix > 6 && ix < 18 && iy > 6 && iy < 18) b.s.rho()[i] = b.s.rhoPred()[i] = kRho0 * (1 + 0.005 * (((ix + iy) % 2) ? 1 : -1));
   }
   auto maxDev = [&] {
     double m = 0;
-    for (Eigen::Index i = 0; i < b.s.nFluid; ++i) m = std::max(m, std::abs(b.s.rho[i] / kRho0 - 1));
+    for (Eigen::Index i = 0; i < b.s.nFluid; ++i) m = std::max(m, std::abs(b.s.rho()[i] / kRho0 - 1));
     return m;
   };
   const double before = maxDev();
@@ -103,7 +103,7 @@ TEST(DensityDiffusion, SmoothsAPerturbationAway) {
   const double dt = 0.25 * 1.3 * kDx / kC0;
   for (int step = 0; step < 50; ++step) {
     b.rates(b.diffusion);
-    for (Eigen::Index i = 0; i < b.s.nFluid; ++i) b.s.rho[i] = b.s.rhoPred[i] = b.s.rho[i] + dt * b.s.drhodt[i];
+    for (Eigen::Index i = 0; i < b.s.nFluid; ++i) b.s.rho()[i] = b.s.rhoPred()[i] = b.s.rho()[i] + dt * b.s.drhodt()[i];
   }
   const double after = maxDev();
   std::printf("odd-even density noise: max deviation %.3g -> %.3g after 50 steps\n", before, after);
@@ -118,14 +118,14 @@ TEST(DensityDiffusion, LeavesTheHydrostaticProfileAlone) {
   const double top = 23 * kDx;
   // rho(y) = rho0 (1 + rho0 |g| (top - y) / (rho0 c0^2)): the linearised hydrostatic density.
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i)
-    b.s.rho[i] = b.s.rhoPred[i] = kRho0 * (1.0 + 9.81 * (top - b.s.x[1][i]) / (kC0 * kC0));
+    b.s.rho()[i] = b.s.rhoPred()[i] = kRho0 * (1.0 + 9.81 * (top - b.s.x()[1][i]) / (kC0 * kC0));
   b.rates(b.diffusion, g);
   double corrected = 0.0;
-  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) corrected = std::max(corrected, std::abs(b.s.drhodt[i]));
+  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) corrected = std::max(corrected, std::abs(b.s.drhodt()[i]));
   // Without the hydrostatic part taken out (g = 0 in the correction) the edge rows diffuse.
   b.rates(b.diffusion, Vec3{0, 0, 0});
   double plain = 0.0;
-  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) plain = std::max(plain, std::abs(b.s.drhodt[i]));
+  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) plain = std::max(plain, std::abs(b.s.drhodt()[i]));
   EXPECT_GT(plain, 1e-3);  // kg/m^3/s: a visible drift at the block's top and bottom rows
   // The correction cancels the linear profile up to round-off (density differences of
   // ~0.5 kg/m^3 known to 1e-13 kg/m^3): a millionth of the uncorrected rate is a loose bound.

@@ -33,10 +33,10 @@ TEST(Health, NonFiniteValueInAnyField) {
     Drop d;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     switch (field) {
-      case 0: d.s.rho[7] = nan; break;
-      case 1: d.s.vPred[1][7] = std::numeric_limits<double>::infinity(); break;
-      case 2: d.s.dvdt[0][7] = nan; break;
-      case 3: d.s.p[7] = nan; break;
+      case 0: d.s.rho()[7] = nan; break;
+      case 1: d.s.vPred()[1][7] = std::numeric_limits<double>::infinity(); break;
+      case 2: d.s.dvdt()[0][7] = nan; break;
+      case 3: d.s.p()[7] = nan; break;
     }
     const auto pb = d.check();
     ASSERT_TRUE(pb.has_value()) << field;
@@ -49,21 +49,21 @@ TEST(Health, NonFiniteValueInAnyField) {
 
 TEST(Health, ParticleInsideTheWall) {
   Drop d;
-  d.s.x[1][3] = -0.5e-3;  // below the wall surface y = 0, within its extent |x| <= 4 cm
-  d.s.x[0][3] = 0.01;
+  d.s.x()[1][3] = -0.5e-3;  // below the wall surface y = 0, within its extent |x| <= 4 cm
+  d.s.x()[0][3] = 0.01;
   const auto pb = d.check();
   ASSERT_TRUE(pb.has_value());
   EXPECT_EQ(pb->failure, HealthFailure::InsideWall);
   EXPECT_EQ(pb->ids, std::vector<std::int64_t>{d.s.id[3]});
   EXPECT_NE(pb->what.find("through a wall"), std::string::npos) << pb->what;
   // Beside the wall's end it is not inside it.
-  d.s.x[0][3] = 0.045;
+  d.s.x()[0][3] = 0.045;
   EXPECT_FALSE(d.check().has_value());
 }
 
 TEST(Health, ParticleOutsideTheDomain) {
   Drop d;
-  d.s.x[0][5] = 0.06;  // domain x <= 0.05
+  d.s.x()[0][5] = 0.06;  // domain x <= 0.05
   const auto pb = d.check();
   ASSERT_TRUE(pb.has_value());
   EXPECT_EQ(pb->failure, HealthFailure::OutsideDomain);
@@ -73,9 +73,9 @@ TEST(Health, ParticleOutsideTheDomain) {
 TEST(Health, DensityDeviationAboveTheCaseThreshold) {
   Drop d;
   d.st.health.maxDensityDeviation = 0.03;
-  d.s.rho[9] = 1000.0 * 1.029;
+  d.s.rho()[9] = 1000.0 * 1.029;
   EXPECT_FALSE(d.check().has_value());
-  d.s.rho[9] = 1000.0 * 1.031;
+  d.s.rho()[9] = 1000.0 * 1.031;
   const auto pb = d.check();
   ASSERT_TRUE(pb.has_value());
   EXPECT_EQ(pb->failure, HealthFailure::DensityDeviation);

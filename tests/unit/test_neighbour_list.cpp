@@ -53,7 +53,7 @@ ListSize expectListMatchesVisitor(const std::vector<std::array<double, D>>& poin
   ParticleStore<D> s;
   s.resize(static_cast<Eigen::Index>(points.size()), 0, 0);
   for (std::size_t i = 0; i < points.size(); ++i)
-    for (int d = 0; d < D; ++d) s.x[d][static_cast<Eigen::Index>(i)] = points[i][d];
+    for (int d = 0; d < D; ++d) s.x()[d][static_cast<Eigen::Index>(i)] = points[i][d];
   CellList<D> cells(lo, hi, cutoff, periodic);
   cells.build(s);
   omp_set_num_threads(threads);

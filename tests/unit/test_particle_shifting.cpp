@@ -40,27 +40,27 @@ struct Block {
     st.fluids.push_back(b);
     s = buildScene<2>(st);
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      s.rho[i] = s.rhoPred[i] = kRho0;
-      s.v[0][i] = speed_ms;
+      s.rho()[i] = s.rhoPred()[i] = kRho0;
+      s.v()[0][i] = speed_ms;
     }
     cells.build(s);
   }
   /// One shift with a step that moves the fastest particle by 0.1 dx.
   void shift() {
     cells.build(s);
-    shifting.apply(s, cells, kernel, 0.1 * kDx / std::max(std::abs(s.v[0][0]), 1e-300));
+    shifting.apply(s, cells, kernel, 0.1 * kDx / std::max(std::abs(s.v()[0][0]), 1e-300));
   }
   Eigen::Index nearest(double x, double y) const {
     Eigen::Index best = 0;
     double d2best = 1e9;
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      const double d2 = std::pow(s.x[0][i] - x, 2) + std::pow(s.x[1][i] - y, 2);
+      const double d2 = std::pow(s.x()[0][i] - x, 2) + std::pow(s.x()[1][i] - y, 2);
       if (d2 < d2best) { d2best = d2; best = i; }
     }
     return best;
   }
   double distance(Eigen::Index a, Eigen::Index b) const {
-    return std::hypot(s.x[0][a] - s.x[0][b], s.x[1][a] - s.x[1][b]);
+    return std::hypot(s.x()[0][a] - s.x()[0][b], s.x()[1][a] - s.x()[1][b]);
   }
   /// Relative spread (std / mean) of the nearest-neighbour distances of the particles at least
   /// 3 dx inside the block (the surface rows are less ordered by construction).
@@ -68,7 +68,7 @@ struct Block {
     double sum = 0.0, sum2 = 0.0;
     int count = 0;
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      const double x = s.x[0][i] / kDx, y = s.x[1][i] / kDx;
+      const double x = s.x()[0][i] / kDx, y = s.x()[1][i] / kDx;
       if (x < 3 || y < 3 || x > kSide - 4 || y > kSide - 4) continue;
       double best = 1e9;
       for (Eigen::Index j = 0; j < s.nFluid; ++j)
@@ -89,18 +89,18 @@ TEST(ParticleShifting, PerfectLatticeInteriorStaysPut) {
   const ParticleStore<2> before = b.s;
   b.shift();
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i) {
-    const double x = before.x[0][i] / kDx, y = before.x[1][i] / kDx;
+    const double x = before.x()[0][i] / kDx, y = before.x()[1][i] / kDx;
     if (x < 3 || y < 3 || x > kSide - 4 || y > kSide - 4) continue;  // full support inside
-    EXPECT_NEAR(b.s.x[0][i], before.x[0][i], 1e-12 * kDx) << i;
-    EXPECT_NEAR(b.s.x[1][i], before.x[1][i], 1e-12 * kDx) << i;
+    EXPECT_NEAR(b.s.x()[0][i], before.x()[0][i], 1e-12 * kDx) << i;
+    EXPECT_NEAR(b.s.x()[1][i], before.x()[1][i], 1e-12 * kDx) << i;
   }
 }
 
 TEST(ParticleShifting, SeparatesAClosePair) {
   Block b;
   const Eigen::Index a = b.nearest(12 * kDx, 12 * kDx), c = b.nearest(13 * kDx, 12 * kDx);
-  b.s.x[0][a] += 0.4 * kDx;  // 0.2 dx apart
-  b.s.x[0][c] -= 0.4 * kDx;
+  b.s.x()[0][a] += 0.4 * kDx;  // 0.2 dx apart
+  b.s.x()[0][c] -= 0.4 * kDx;
   ASSERT_NEAR(b.distance(a, c), 0.2 * kDx, 1e-12);
   for (int k = 0; k < 50; ++k) b.shift();
   // Each shift moves a particle at most 0.1 dx, so 50 are plenty to restore the spacing; the
@@ -113,8 +113,8 @@ TEST(ParticleShifting, OrdersTheBlockWithoutInflatingItsSurface) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.2 * kDx, 0.2 * kDx);
   for (Eigen::Index i = 0; i < b.s.nFluid; ++i)
-    for (int d = 0; d < 2; ++d) b.s.x[d][i] += jitter(rng);
-  auto extent = [&](int d) { return b.s.x[d].head(b.s.nFluid).maxCoeff() - b.s.x[d].head(b.s.nFluid).minCoeff(); };
+    for (int d = 0; d < 2; ++d) b.s.x()[d][i] += jitter(rng);
+  auto extent = [&](int d) { return b.s.x()[d].head(b.s.nFluid).maxCoeff() - b.s.x()[d].head(b.s.nFluid).minCoeff(); };
   const double disorder0 = b.interiorDisorder(), width0 = extent(0), height0 = extent(1);
   for (int k = 0; k < 100; ++k) b.shift();
   // Disorder: the jitter gives a spread of about 0.15; shifting should at least halve it.
@@ -128,11 +128,11 @@ TEST(ParticleShifting, OrdersTheBlockWithoutInflatingItsSurface) {
 TEST(ParticleShifting, FluidAtRestDoesNotMove) {
   Block b(0.0);
   const Eigen::Index a = b.nearest(12 * kDx, 12 * kDx);
-  b.s.x[0][a] += 0.3 * kDx;
+  b.s.x()[0][a] += 0.3 * kDx;
   const ParticleStore<2> before = b.s;
   b.cells.build(b.s);
   b.shifting.apply(b.s, b.cells, b.kernel, 1e-4);
-  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) EXPECT_EQ(b.s.x[0][i], before.x[0][i]);
+  for (Eigen::Index i = 0; i < b.s.nFluid; ++i) EXPECT_EQ(b.s.x()[0][i], before.x()[0][i]);
 }
 
 // The pass over the step's neighbour list (SIMD blocks in sweep 1, the near-surface particles
@@ -152,8 +152,8 @@ TEST(ParticleShifting, NeighbourListMovesAsTheCellList) {
   std::mt19937 rng(7);
   std::normal_distribution<double> speed(0.0, 0.5);
   for (Eigen::Index i = 0; i < start.nFluid; ++i) {
-    start.rho[i] = start.rhoPred[i] = kRho0;
-    for (int d = 0; d < 2; ++d) start.v[d][i] = speed(rng);
+    start.rho()[i] = start.rhoPred()[i] = kRho0;
+    for (int d = 0; d < 2; ++d) start.v()[d][i] = speed(rng);
   }
   ASSERT_GE(start.nFluid, kMinParallelNeighbour);
   const kernels::CubicSpline<2> kernel{1.5 * kDx};
@@ -176,12 +176,12 @@ TEST(ParticleShifting, NeighbourListMovesAsTheCellList) {
   };
   const ParticleStore<2> reference = shifted(false, 1);
   double moved = 0.0;
-  for (Eigen::Index i = 0; i < start.nFluid; ++i) moved = std::max(moved, std::abs(reference.x[0][i] - start.x[0][i]));
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) moved = std::max(moved, std::abs(reference.x()[0][i] - start.x()[0][i]));
   EXPECT_GT(moved, 0.05 * kDx);  // the shifts are not trivially zero
   for (const auto& [list, threads] : {std::pair{true, 1}, std::pair{true, 2}, std::pair{false, 2}}) {
     const ParticleStore<2> s = shifted(list, threads);
     for (Eigen::Index i = 0; i < start.nFluid; ++i)
       for (int d = 0; d < 2; ++d)
-        ASSERT_EQ(s.x[d][i], reference.x[d][i]) << "list " << list << ", " << threads << " threads, particle " << i;
+        ASSERT_EQ(s.x()[d][i], reference.x()[d][i]) << "list " << list << ", " << threads << " threads, particle " << i;
   }
 }

@@ -16,7 +16,7 @@ namespace {
 /// The coarse drop lowered onto the wall, so wall pairs and the wall pass are exercised.
 ParticleStore<2> dropOnWall(const Settings& st) {
   ParticleStore<2> s = buildScene<2>(st);
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.x[1][i] -= 0.0285;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.x()[1][i] -= 0.0285;
   return s;
 }
 
@@ -30,11 +30,11 @@ ParticleStore<2> run(const Settings& st, const Scheme& scheme, int steps = 60) {
 void expectSameMotion(const ParticleStore<2>& a, const ParticleStore<2>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (int d = 0; d < 2; ++d) {
-    EXPECT_TRUE((a.x[d] == b.x[d]).all());
-    EXPECT_TRUE((a.v[d] == b.v[d]).all());
+    EXPECT_TRUE((a.x()[d] == b.x()[d]).all());
+    EXPECT_TRUE((a.v()[d] == b.v()[d]).all());
   }
-  EXPECT_TRUE((a.rho == b.rho).all());
-  EXPECT_TRUE((a.p == b.p).all());
+  EXPECT_TRUE((a.rho() == b.rho()).all());
+  EXPECT_TRUE((a.p() == b.p()).all());
 }
 
 }  // namespace
@@ -56,9 +56,9 @@ TEST(Scheme, ResolvedFromTheCase) {
   EXPECT_EQ(bare.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "hydro(continuity+pressure)"}));
   // Unused fields are not allocated.
   Simulation<2> sim(st, buildScene<2>(st));
-  EXPECT_EQ(sim.store().e.size(), 0);
-  EXPECT_EQ(sim.store().tau[0].size(), 0);
-  EXPECT_EQ(sim.store().vNoSlip[0].size(), 0);
+  EXPECT_EQ(sim.store().e().size(), 0);
+  EXPECT_EQ(sim.store().tau()[0].size(), 0);
+  EXPECT_EQ(sim.store().vNoSlip()[0].size(), 0);
 }
 
 TEST(Scheme, NoEnergyPassSameMotion) {
@@ -120,8 +120,8 @@ TEST(Scheme, NoWallsEqualsAWallOutOfReach) {
   }
   for (Eigen::Index i = 0; i < a.store().nFluid; ++i)
     for (int d = 0; d < 2; ++d) {
-      EXPECT_NEAR(a.store().x[d][i], b.store().x[d][i], 1e-14);
-      EXPECT_NEAR(a.store().v[d][i], b.store().v[d][i], 1e-12);
+      EXPECT_NEAR(a.store().x()[d][i], b.store().x()[d][i], 1e-14);
+      EXPECT_NEAR(a.store().v()[d][i], b.store().v()[d][i], 1e-12);
     }
 }
 
@@ -136,7 +136,7 @@ TEST(Scheme, NoDensityDiffusionEqualsDeltaZero) {
   st.physics.densityDiffusion = 0.1;
   const Scheme on = resolveScheme(st, true);
   EXPECT_NE(on.passes().back().find("density_diffusion"), std::string::npos);
-  EXPECT_FALSE((run(st, on).rho == run(st, off).rho).all());
+  EXPECT_FALSE((run(st, on).rho() == run(st, off).rho()).all());
 }
 
 TEST(Scheme, NoShiftingEqualsCoefficientZero) {
@@ -150,7 +150,7 @@ TEST(Scheme, NoShiftingEqualsCoefficientZero) {
   st.numerics.particleShifting = 4.0;
   const Scheme on = resolveScheme(st, true);
   EXPECT_EQ(on.passes().front(), "particle_shifting");
-  EXPECT_FALSE((run(st, on).x[1] == run(st, off).x[1]).all());
+  EXPECT_FALSE((run(st, on).x()[1] == run(st, off).x()[1]).all());
 }
 
 TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
@@ -161,7 +161,7 @@ TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
   for (const auto& p : off.passes()) EXPECT_EQ(p.find("transport"), std::string::npos) << p;
   const Simulation<2> plain(st, buildScene<2>(st));
   EXPECT_FALSE(plain.store().isActive(Field::TransportAcceleration));
-  EXPECT_EQ(plain.store().aTransport[0].size(), 0);  // nothing allocated
+  EXPECT_EQ(plain.store().aTransport()[0].size(), 0);  // nothing allocated
   st.numerics.transportVelocity = true;
   const Scheme on = resolveScheme(st, true);
   const auto passes = on.passes();
@@ -169,7 +169,7 @@ TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
   EXPECT_NE(std::find(passes.begin(), passes.end(), "transport_stress"), passes.end());
   const Simulation<2> tv(st, buildScene<2>(st));
   EXPECT_TRUE(tv.store().isActive(Field::TransportShift));
-  EXPECT_EQ(tv.store().vShift[0].size(), tv.store().size());
+  EXPECT_EQ(tv.store().vShift()[0].size(), tv.store().size());
   // Default p_b = rho0 c0^2.
   EXPECT_DOUBLE_EQ(transportBackgroundPressure(st), st.physics.density_kgm3 * st.physics.soundSpeed_ms *
                                                          st.physics.soundSpeed_ms);
@@ -192,6 +192,6 @@ TEST(Scheme, NoSlipPassEqualsSlipLengthZero) {
 
   {
     const ParticleStore<2> slipping = run(st, slip), sticking = run(scenes::dropImpact(1e-3), off);
-    EXPECT_FALSE((slipping.v[0] == sticking.v[0]).all());  // the slip does reach the fluid
+    EXPECT_FALSE((slipping.v()[0] == sticking.v()[0]).all());  // the slip does reach the fluid
   }
 }

@@ -24,10 +24,10 @@ void expectSameArrays(const ParticleStore<D>& a, const ParticleStore<D>& b, cons
     ASSERT_EQ(x.size(), y.size()) << what << ": " << field;
     for (Eigen::Index i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], y[i]) << what << ": " << field << "[" << i << "]";
   };
-  for (int c = 0; c < ParticleStore<D>::kStressComponents; ++c) same(a.tau[c], b.tau[c], "tau");
-  for (int d = 0; d < D; ++d) same(a.dvdt[d], b.dvdt[d], "dvdt");
-  same(a.drhodt, b.drhodt, "drhodt");
-  same(a.dedt, b.dedt, "dedt");
+  for (int c = 0; c < ParticleStore<D>::kStressComponents; ++c) same(a.tau()[c], b.tau()[c], "tau");
+  for (int d = 0; d < D; ++d) same(a.dvdt()[d], b.dvdt()[d], "dvdt");
+  same(a.drhodt(), b.drhodt(), "drhodt");
+  same(a.dedt(), b.dedt(), "dedt");
 }
 
 /// The velocity gradient and the hydro sweep with the given terms over `neighbours`.
@@ -35,7 +35,7 @@ template <int D, class Terms, class Correct, class Diffusion, class Neighbours>
 ParticleStore<D> sweep(const PassScene<D>& sc, const Neighbours& neighbours, int threads, const Diffusion& diffusion) {
   omp_set_num_threads(threads);
   ParticleStore<D> s = sc.store;
-  velocityGradientPass(s, neighbours, sc.kernel, sc.settings.physics.viscosity_Pas, Correct{});
+  velocityGradientPass(s, neighbours, sc.kernel, NewtonianLaw{sc.settings.physics.viscosity_Pas}, Correct{});
   hydroPass<D, Terms>(s, neighbours, sc.kernel, sc.av, kernels::NoLaplacianViscosity{},
                       sc.settings.physics.gravity_ms2, diffusion);
   return s;
@@ -51,8 +51,8 @@ void expectListSweepsEqualVisitorSweeps(const Diffusion& diffusion = {}) {
   expectSameArrays(visitor, list1, "list, 1 thread");
   expectSameArrays(visitor, list2, "list, 2 threads");
   // Not a vacuous comparison: the sweeps wrote non-trivial values.
-  EXPECT_GT(visitor.drhodt.head(visitor.nFluid).abs().maxCoeff(), 0.0);
-  EXPECT_GT(visitor.tau[0].head(visitor.nFluid).abs().maxCoeff(), 0.0);
+  EXPECT_GT(visitor.drhodt().head(visitor.nFluid).abs().maxCoeff(), 0.0);
+  EXPECT_GT(visitor.tau()[0].head(visitor.nFluid).abs().maxCoeff(), 0.0);
 }
 
 }  // namespace

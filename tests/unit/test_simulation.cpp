@@ -21,7 +21,7 @@ ParticleStore<2> jiggledBlock(const Settings& st, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0.0, 0.3);
   for (Eigen::Index i = 0; i < s.nFluid; ++i)
-    for (int d = 0; d < 2; ++d) s.v[d][i] = s.vPred[d][i] = n(rng);
+    for (int d = 0; d < 2; ++d) s.v()[d][i] = s.vPred()[d][i] = n(rng);
   return s;
 }
 
@@ -35,10 +35,10 @@ TEST(Scene, DropHasThePaperParticleCount) {
   for (std::size_t k = 0; k < s.nearestWall.size(); ++k) {
     const Eigen::Index d = s.dummyBegin() + static_cast<Eigen::Index>(k);
     const Eigen::Index w = s.wallBegin() + s.nearestWall[k];
-    EXPECT_LT(s.x[1][d], 0.0);
-    EXPECT_EQ(s.x[1][w], 0.0);
+    EXPECT_LT(s.x()[1][d], 0.0);
+    EXPECT_EQ(s.x()[1][w], 0.0);
     // Directly above, or the wall's end particle for the dummies beyond the ends.
-    EXPECT_LE(std::abs(s.x[0][d] - s.x[0][w]), 3 * 2e-4 + 1e-12);
+    EXPECT_LE(std::abs(s.x()[0][d] - s.x()[0][w]), 3 * 2e-4 + 1e-12);
   }
 }
 
@@ -72,7 +72,7 @@ TEST(Scene, OpenTopBoxHasNoWallOnTop) {
   const ParticleStore<2> s = buildScene<2>(st);
   // Walls: bottom 41 + two sides of 40 above the bottom row (their top nodes stay: corners).
   EXPECT_EQ(s.nWall, 41 + 2 * 40);
-  for (Eigen::Index i = s.wallBegin(); i < s.size(); ++i) EXPECT_LE(s.x[1][i], 0.3 + 1e-12);
+  for (Eigen::Index i = s.wallBegin(); i < s.size(); ++i) EXPECT_LE(s.x()[1][i], 0.3 + 1e-12);
 }
 
 TEST(Simulation, FreeBlockConservesLinearMomentumToRoundOff) {
@@ -81,7 +81,7 @@ TEST(Simulation, FreeBlockConservesLinearMomentumToRoundOff) {
   const FluidStats before = measureFluid(sim.store(), st);
   double scale = 0;  // sum of |m v|: round-off is relative to it
   for (Eigen::Index i = 0; i < sim.store().nFluid; ++i)
-    scale += sim.store().m[i] * std::hypot(sim.store().v[0][i], sim.store().v[1][i]);
+    scale += sim.store().m()[i] * std::hypot(sim.store().v()[0][i], sim.store().v()[1][i]);
   for (int k = 0; k < 200; ++k) sim.advance(0.5 * sim.limits().min());
   const FluidStats after = measureFluid(sim.store(), st);
   // Pair terms are antisymmetric, so only round-off (1e-16 per operation, ~1e3 operations per
@@ -111,21 +111,21 @@ TEST(Simulation, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   auto runWith = [&](int threads) {
     omp_set_num_threads(threads);
     ParticleStore<2> s = buildScene<2>(st);
-    for (Eigen::Index i = 0; i < s.nFluid; ++i) s.x[1][i] -= 0.0285;  // start touching the wall
+    for (Eigen::Index i = 0; i < s.nFluid; ++i) s.x()[1][i] -= 0.0285;  // start touching the wall
     Simulation<2> sim(st, std::move(s));
     for (int k = 0; k < 120; ++k) sim.advance(sim.nextStep());  // crosses a reorder (every 50)
     return sim.store();
   };
   const ParticleStore<2> a = runWith(1), b = runWith(2);
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_GT(a.p.head(a.nFluid).maxCoeff(), 100.0);  // the wall was really hit
+  EXPECT_GT(a.p().head(a.nFluid).maxCoeff(), 100.0);  // the wall was really hit
   for (int d = 0; d < 2; ++d) {
-    EXPECT_TRUE((a.x[d] == b.x[d]).all());
-    EXPECT_TRUE((a.v[d] == b.v[d]).all());
+    EXPECT_TRUE((a.x()[d] == b.x()[d]).all());
+    EXPECT_TRUE((a.v()[d] == b.v()[d]).all());
   }
-  EXPECT_TRUE((a.rho == b.rho).all());
-  EXPECT_TRUE((a.p == b.p).all());
-  EXPECT_TRUE((a.e == b.e).all());
+  EXPECT_TRUE((a.rho() == b.rho()).all());
+  EXPECT_TRUE((a.p() == b.p()).all());
+  EXPECT_TRUE((a.e() == b.e()).all());
   EXPECT_EQ(a.id, b.id);
 }
 
@@ -134,8 +134,8 @@ TEST(Simulation, ParticlesLeavingTheDomainAreDroppedOrStopTheRun) {
   st.domain.max = {0.25, 1.0, 0.0};  // the block spans x in [0, 0.2]
   auto store = [&]() {
     ParticleStore<2> s = buildScene<2>(st);
-    s.v[0].setConstant(1.0);  // the whole block moves toward x_max
-    s.vPred[0].setConstant(1.0);
+    s.v()[0].setConstant(1.0);  // the whole block moves toward x_max
+    s.vPred()[0].setConstant(1.0);
     return s;
   };
   st.domain.onExit = ExitPolicy::Drop;
@@ -182,14 +182,14 @@ TEST(Simulation, FreeCubeIn3DConservesLinearMomentum) {
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 0.3);
   for (Eigen::Index i = 0; i < s.nFluid; ++i)
-    for (int d = 0; d < 3; ++d) s.v[d][i] = s.vPred[d][i] = n(rng);
+    for (int d = 0; d < 3; ++d) s.v()[d][i] = s.vPred()[d][i] = n(rng);
   Simulation<3> sim(st, std::move(s));
   const FluidStats before = measureFluid(sim.store(), st);
   double scale = 0;
   for (Eigen::Index i = 0; i < sim.store().nFluid; ++i)
-    scale += sim.store().m[i] * std::sqrt(sim.store().v[0][i] * sim.store().v[0][i] +
-                                          sim.store().v[1][i] * sim.store().v[1][i] +
-                                          sim.store().v[2][i] * sim.store().v[2][i]);
+    scale += sim.store().m()[i] * std::sqrt(sim.store().v()[0][i] * sim.store().v()[0][i] +
+                                          sim.store().v()[1][i] * sim.store().v()[1][i] +
+                                          sim.store().v()[2][i] * sim.store().v()[2][i]);
   for (int k = 0; k < 50; ++k) sim.advance(0.5 * sim.limits().min());
   const FluidStats after = measureFluid(sim.store(), st);
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(after.momentum[d], before.momentum[d], 1e-11 * scale);

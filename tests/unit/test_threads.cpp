@@ -23,14 +23,14 @@ TEST(Threads, OneAndTwoThreadsBitwiseIdenticalAboveTheStreamingThreshold) {
   const ParticleStore<2> a = runWith(1), b = runWith(2);
   ASSERT_GE(a.nFluid, kMinParallelStreaming);
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_GT(a.v[0].head(a.nFluid).abs().maxCoeff(), 0.0);
+  EXPECT_GT(a.v()[0].head(a.nFluid).abs().maxCoeff(), 0.0);
   for (int d = 0; d < 2; ++d) {
-    EXPECT_TRUE((a.x[d] == b.x[d]).all());
-    EXPECT_TRUE((a.v[d] == b.v[d]).all());
-    EXPECT_TRUE((a.dvdt[d] == b.dvdt[d]).all());
+    EXPECT_TRUE((a.x()[d] == b.x()[d]).all());
+    EXPECT_TRUE((a.v()[d] == b.v()[d]).all());
+    EXPECT_TRUE((a.dvdt()[d] == b.dvdt()[d]).all());
   }
-  EXPECT_TRUE((a.rho == b.rho).all());
-  EXPECT_TRUE((a.p == b.p).all());
-  EXPECT_TRUE((a.e == b.e).all());
-  for (int c = 0; c < 3; ++c) EXPECT_TRUE((a.tau[c] == b.tau[c]).all());
+  EXPECT_TRUE((a.rho() == b.rho()).all());
+  EXPECT_TRUE((a.p() == b.p()).all());
+  EXPECT_TRUE((a.e() == b.e()).all());
+  for (int c = 0; c < 3; ++c) EXPECT_TRUE((a.tau()[c] == b.tau()[c]).all());
 }

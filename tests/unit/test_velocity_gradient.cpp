@@ -35,20 +35,20 @@ GradientErrors linearFieldErrors(Correct correct) {
   s.activate(Field::Stress);
   const double G[2][2] = {{0.3, 1.7}, {-0.9, -0.3}};  // v = G x, shear + strain, traceless
   for (Eigen::Index i = 0; i < s.nFluid; ++i)
-    for (int a = 0; a < 2; ++a) s.vPred[a][i] = G[a][0] * s.x[0][i] + G[a][1] * s.x[1][i];
+    for (int a = 0; a < 2; ++a) s.vPred()[a][i] = G[a][0] * s.x()[0][i] + G[a][1] * s.x()[1][i];
   const double h = 1.3 * dx;
   const kernels::CubicSpline<2> kernel(h);
   CellList<2> cells({-0.05, -0.05}, {0.25, 0.25}, 2 * h);
   cells.build(s);
-  velocityGradientPass(s, cells, kernel, eta, correct);
+  velocityGradientPass(s, cells, kernel, NewtonianLaw{eta}, correct);
   const double exact[3] = {2 * eta * G[0][0], 2 * eta * G[1][1], eta * (G[0][1] + G[1][0])};
   const double scale = std::sqrt(exact[0] * exact[0] + exact[1] * exact[1] + exact[2] * exact[2]);
   GradientErrors e{0, 0};
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
     double err2 = 0;
-    for (int c = 0; c < 3; ++c) err2 += std::pow(s.tau[c][i] - exact[c], 2);
+    for (int c = 0; c < 3; ++c) err2 += std::pow(s.tau()[c][i] - exact[c], 2);
     const double err = std::sqrt(err2) / scale;
-    const double margin = std::min({s.x[0][i], s.x[1][i], 0.2 - s.x[0][i], 0.2 - s.x[1][i]});
+    const double margin = std::min({s.x()[0][i], s.x()[1][i], 0.2 - s.x()[0][i], 0.2 - s.x()[1][i]});
     (margin > 2 * h ? e.interior : e.edge) = std::max(margin > 2 * h ? e.interior : e.edge, err);
   }
   return e;

@@ -26,11 +26,11 @@ double interiorAcceleration(double smoothingRatio, const Laplacian& laplacian) {
   st.fluids.push_back(b);
   ParticleStore<2> s = buildScene<2>(st);
   s.activate(Field::Stress);
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v[0][i] = s.vPred[0][i] = A * s.x[1][i] * s.x[1][i];
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v()[0][i] = s.vPred()[0][i] = A * s.x()[1][i] * s.x()[1][i];
   const Kernel kernel(smoothingRatio * dx);
   CellList<2> cells({-0.01, -0.01}, {0.05, 0.05}, kernel.support());
   cells.build(s);
-  if constexpr (kStress) velocityGradientPass(s, cells, kernel, eta);
+  if constexpr (kStress) velocityGradientPass(s, cells, kernel, NewtonianLaw{eta});
   if constexpr (Laplacian::enabled) {
     s.activate(Field::NoSlipVelocity);
     wallVelocityPass(s, cells, kernel);  // no walls here: copies vPred
@@ -42,9 +42,9 @@ double interiorAcceleration(double smoothingRatio, const Laplacian& laplacian) {
   double sum = 0;
   int n = 0;
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-    const double x = s.x[0][i], y = s.x[1][i], edge = 3 * kernel.support();
+    const double x = s.x()[0][i], y = s.x()[1][i], edge = 3 * kernel.support();
     if (x > edge && x < 40 * dx - edge && y > edge && y < 40 * dx - edge) {
-      sum += s.dvdt[0][i];
+      sum += s.dvdt()[0][i];
       ++n;
     }
   }

@@ -83,8 +83,8 @@ ParticleStore<D> makeStore(bool withEnergy) {
     id += 7 - 3 * i;  // not monotone: ids are not indices
   }
   for (Eigen::Index i = 0; i < s.size(); ++i) {
-    s.p[i] = 123.456 * i - 1.0 / 3.0;
-    if (withEnergy) s.e[i] = 2.5e5 + i / 13.0;
+    s.p()[i] = 123.456 * i - 1.0 / 3.0;
+    if (withEnergy) s.e()[i] = 2.5e5 + i / 13.0;
   }
   return s;
 }
@@ -145,7 +145,7 @@ void writeAndCheck(const fs::path& dir, bool withEnergy, VtuCompression compress
   for (Eigen::Index i = 0; i < n; ++i) {
     double xyz[3];
     grid->GetPoint(i, xyz);
-    for (int d = 0; d < 3; ++d) EXPECT_EQ(xyz[d], d < D ? s.x[d][i] : 0.0) << "i=" << i;
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(xyz[d], d < D ? s.x()[d][i] : 0.0) << "i=" << i;
   }
 
   vtkDataArray* v = arrayNamed(grid, "velocity");
@@ -155,13 +155,13 @@ void writeAndCheck(const fs::path& dir, bool withEnergy, VtuCompression compress
   ASSERT_EQ(v->GetNumberOfTuples(), n);
   for (Eigen::Index i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d)
-      EXPECT_EQ(v->GetComponent(i, d), d < D ? s.v[d][i] : 0.0) << "i=" << i;
+      EXPECT_EQ(v->GetComponent(i, d), d < D ? s.v()[d][i] : 0.0) << "i=" << i;
 
-  checkScalar(grid, "pressure", s.p);
-  checkScalar(grid, "density", s.rho);
-  checkScalar(grid, "mass", s.m);
+  checkScalar(grid, "pressure", s.p());
+  checkScalar(grid, "density", s.rho());
+  checkScalar(grid, "mass", s.m());
   if (withEnergy)
-    checkScalar(grid, "energy", s.e);
+    checkScalar(grid, "energy", s.e());
   else
     EXPECT_EQ(arrayNamed(grid, "energy"), nullptr);
 
@@ -199,7 +199,7 @@ TEST_F(IoTest, VtuOverwritesExistingFrame) {
   const fs::path file = dir_ / "f.vtu";
   ParticleStore<2> s = makeStore<2>(false);
   sph::io::writeVtu(s, file, 0.0);
-  s.p.setConstant(42.0);
+  s.p().setConstant(42.0);
   sph::io::writeVtu(s, file, 1.0);
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName(file.string().c_str());

@@ -44,16 +44,16 @@ TEST(WallPressure, HydrostaticExtrapolationIsExact) {
   Tank t = tank();
   const double rho = 1000.0, g = 9.81;
   const kernels::Tait eos(rho, 20.0, 7.0);
-  for (Eigen::Index i = 0; i < t.s.nFluid; ++i) t.s.p[i] = rho * g * (t.H - t.s.x[1][i]);
+  for (Eigen::Index i = 0; i < t.s.nFluid; ++i) t.s.p()[i] = rho * g * (t.H - t.s.x()[1][i]);
   const kernels::CubicSpline<2> kernel(1.3e-3);
   CellList<2> cells({-0.01, -0.01}, {0.04, 0.02}, kernel.support());
   cells.build(t.s);
   wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, -g, 0.0}, false);
   int checked = 0;
   for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) {
-    if (t.s.x[0][w] < 0.0 || t.s.x[0][w] > 0.03) continue;  // beyond the fluid's ends
-    EXPECT_NEAR(t.s.p[w], rho * g * t.H, 1e-9 * rho * g * t.H) << "x = " << t.s.x[0][w];
-    EXPECT_NEAR(t.s.rhoPred[w], eos.density(t.s.p[w]), 1e-12 * rho);
+    if (t.s.x()[0][w] < 0.0 || t.s.x()[0][w] > 0.03) continue;  // beyond the fluid's ends
+    EXPECT_NEAR(t.s.p()[w], rho * g * t.H, 1e-9 * rho * g * t.H) << "x = " << t.s.x()[0][w];
+    EXPECT_NEAR(t.s.rhoPred()[w], eos.density(t.s.p()[w]), 1e-12 * rho);
     ++checked;
   }
   EXPECT_GT(checked, 25);
@@ -61,30 +61,30 @@ TEST(WallPressure, HydrostaticExtrapolationIsExact) {
   for (std::size_t k = 0; k < t.s.nearestWall.size(); ++k) {
     const Eigen::Index d = t.s.dummyBegin() + static_cast<Eigen::Index>(k);
     const Eigen::Index w = t.s.wallBegin() + t.s.nearestWall[k];
-    EXPECT_EQ(t.s.p[d], t.s.p[w]);
-    EXPECT_EQ(t.s.rhoPred[d], t.s.rhoPred[w]);
+    EXPECT_EQ(t.s.p()[d], t.s.p()[w]);
+    EXPECT_EQ(t.s.rhoPred()[d], t.s.rhoPred()[w]);
   }
 }
 
 TEST(WallPressure, NoFluidNearGivesZeroAndClampStopsSuction) {
   Tank t = tank();
   const kernels::Tait eos(1000.0, 20.0, 7.0);
-  t.s.p.head(t.s.nFluid).setConstant(-500.0);  // tension everywhere
+  t.s.p().head(t.s.nFluid).setConstant(-500.0);  // tension everywhere
   const kernels::CubicSpline<2> kernel(1.3e-3);
   CellList<2> cells({-0.01, -0.01}, {0.04, 0.02}, kernel.support());
   cells.build(t.s);
   wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, 0.0, 0.0}, false);
   bool sawSuction = false, sawEmpty = false;
   for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) {
-    if (t.s.x[0][w] < -0.003) {  // more than 2h from every fluid particle
-      EXPECT_EQ(t.s.p[w], 0.0);
+    if (t.s.x()[0][w] < -0.003) {  // more than 2h from every fluid particle
+      EXPECT_EQ(t.s.p()[w], 0.0);
       sawEmpty = true;
-    } else if (t.s.x[0][w] > 0.005 && t.s.x[0][w] < 0.025) {
-      EXPECT_NEAR(t.s.p[w], -500.0, 1e-9);
+    } else if (t.s.x()[0][w] > 0.005 && t.s.x()[0][w] < 0.025) {
+      EXPECT_NEAR(t.s.p()[w], -500.0, 1e-9);
       sawSuction = true;
     }
   }
   EXPECT_TRUE(sawSuction && sawEmpty);
   wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, 0.0, 0.0}, true);
-  for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) EXPECT_GE(t.s.p[w], 0.0);
+  for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) EXPECT_GE(t.s.p()[w], 0.0);
 }

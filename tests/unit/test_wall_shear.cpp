@@ -38,23 +38,23 @@ Traction wallTraction(double smoothingRatio) {
   st.walls.push_back(w);
   ParticleStore<2> s = buildScene<2>(st);
   s.activate(Field::Stress);
-  s.rhoPred.setConstant(1000.0);
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v[0][i] = s.vPred[0][i] = A * s.x[1][i];
+  s.rhoPred().setConstant(1000.0);
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) s.v()[0][i] = s.vPred()[0][i] = A * s.x()[1][i];
   const Kernel kernel(smoothingRatio * dx);
   CellList<2> cells({-0.02, -0.02}, {0.08, 0.05}, kernel.support());
   cells.build(s);
-  velocityGradientPass(s, cells, kernel, eta);
+  velocityGradientPass(s, cells, kernel, NewtonianLaw{eta});
 
   auto traction = [&]() {
     // Force on the fluid of a band 0.02 m long, far from the block's ends, from wall/dummy pairs.
     double fx = 0.0;
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      if (s.x[0][i] < 0.02 || s.x[0][i] >= 0.04) continue;
+      if (s.x()[0][i] < 0.02 || s.x()[0][i] >= 0.04) continue;
       const PairSide<2> si = loadSide(s, i);
       cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, 2>& x_ij, double r) {
         if (j < s.nFluid) return;
         std::array<double, 2> v_ij;
-        fx += s.m[i] * pairForce<2, true>(s, si, i, j, x_ij, kernel.gradFactor(r),
+        fx += s.m()[i] * pairForce<2, true>(s, si, i, j, x_ij, kernel.gradFactor(r),
                                           kernels::NoArtificialViscosity{}, v_ij)[0];
       });
     }
@@ -62,7 +62,7 @@ Traction wallTraction(double smoothingRatio) {
   };
   Traction t;
   t.withoutWallStress = traction();
-  wallStressPass(s, cells, kernel, eta);
+  wallStressPass(s, cells, kernel, NewtonianLaw{eta});
   t.withWallStress = traction();
   return t;
 }

@@ -36,9 +36,9 @@ TEST(DropCoarse, RunsStaysSymmetricAndSpreads) {
   // differs between mirror particles) can break it; 1% of a spacing is far above that.
   double xmin = 1, xmax = -1, xsum = 0;
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-    xmin = std::min(xmin, s.x[0][i]);
-    xmax = std::max(xmax, s.x[0][i]);
-    xsum += s.x[0][i];
+    xmin = std::min(xmin, s.x()[0][i]);
+    xmax = std::max(xmax, s.x()[0][i]);
+    xsum += s.x()[0][i];
   }
   EXPECT_NEAR(xmax, -xmin, 0.01 * dx);
   EXPECT_NEAR(xsum / s.nFluid, 0.0, 0.01 * dx);

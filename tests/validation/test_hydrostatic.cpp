@@ -40,7 +40,7 @@ TEST(Hydrostatic, ColumnSettlesToRhoGDepth) {
   // for seconds (a 40% pressure overshoot at t = 1 s), which tests the damping, not the wall.
   const kernels::Tait eos(st.physics.density_kgm3, st.physics.soundSpeed_ms, st.physics.gamma);
   for (Eigen::Index i = 0; i < scene.nFluid; ++i)
-    scene.rho[i] = scene.rhoPred[i] = eos.density(st.physics.density_kgm3 * g * (H + 0.5 * dx - scene.x[1][i]));
+    scene.rho()[i] = scene.rhoPred()[i] = eos.density(st.physics.density_kgm3 * g * (H + 0.5 * dx - scene.x()[1][i]));
   Simulation<2> sim(st, std::move(scene));
   const auto& s = sim.store();
   ASSERT_EQ(s.nFluid, 39 * 20);
@@ -48,21 +48,21 @@ TEST(Hydrostatic, ColumnSettlesToRhoGDepth) {
   while (sim.time() < 1.0) {
     sim.advance(sim.nextStep());
     for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      ASSERT_GT(s.x[1][i], 0.0) << "particle " << s.id[i] << " crossed the bottom";
-      ASSERT_GT(s.x[0][i], 0.0) << "particle " << s.id[i] << " crossed the left wall";
-      ASSERT_LT(s.x[0][i], L) << "particle " << s.id[i] << " crossed the right wall";
+      ASSERT_GT(s.x()[1][i], 0.0) << "particle " << s.id[i] << " crossed the bottom";
+      ASSERT_GT(s.x()[0][i], 0.0) << "particle " << s.id[i] << " crossed the left wall";
+      ASSERT_LT(s.x()[0][i], L) << "particle " << s.id[i] << " crossed the right wall";
     }
   }
   double top = -1e9;
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) top = std::max(top, s.x[1][i]);
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) top = std::max(top, s.x()[1][i]);
   const double surface = top + 0.5 * dx;  // the top particle stands for half a spacing above it
   // Compare below the top two layers, where the kernel is not truncated by the free surface.
   double err2 = 0, ref2 = 0;
   for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-    const double depth = surface - s.x[1][i];
+    const double depth = surface - s.x()[1][i];
     if (depth < 2.5 * dx) continue;
     const double expected = st.physics.density_kgm3 * g * depth;
-    err2 += (s.p[i] - expected) * (s.p[i] - expected);
+    err2 += (s.p()[i] - expected) * (s.p()[i] - expected);
     ref2 += expected * expected;
   }
   const double l2 = std::sqrt(err2 / ref2);
@@ -78,8 +78,8 @@ TEST(Hydrostatic, ColumnSettlesToRhoGDepth) {
   double pWall = 0;
   int nWall = 0;
   for (Eigen::Index w = s.wallBegin(); w < s.wallEnd(); ++w)
-    if (s.x[1][w] == 0.0 && s.x[0][w] > 0.25 * L && s.x[0][w] < 0.75 * L) {
-      pWall += s.p[w];
+    if (s.x()[1][w] == 0.0 && s.x()[0][w] > 0.25 * L && s.x()[0][w] < 0.75 * L) {
+      pWall += s.p()[w];
       ++nWall;
     }
   ASSERT_GT(nWall, 0);
