@@ -11,10 +11,11 @@
 /// list gives bit for bit the cell scan's result (same pairs, order, x_ij and r).
 /// Encoding in 3D: each j as a 16-bit difference from the one before (from i for the first). The
 /// store is sorted by cell, so consecutive neighbours are close in index and nearly every pair
-/// takes 2 bytes instead of 4 (the 3D list, 75 pairs a particle, held 280 of its 620 bytes); a
-/// difference outside +-32767 is written as kNeighbourEscape and the 32-bit j in two more words.
-/// In 2D (20 pairs, 92 bytes a particle) j is kept as is: decoding costs the 2D drop's step ~4%
-/// (measured) and 2D memory is not short.
+/// takes 2 bytes instead of 4. Why: a 3D particle has several times the 2D neighbours, and with
+/// 4-byte indices its list was the largest part of its memory. A difference outside +-32767 is
+/// written as kNeighbourEscape and the 32-bit j in two more words.
+/// In 2D j is kept as is: there the decoding costs step time and 2D memory is not short
+/// (measurements: bench/results/performance.md, "Measurements behind engine/neighbour_list.hpp").
 /// Storage: fixed-size blocks per thread, allocated once and reused, a particle's neighbours
 /// contiguous inside one block: no reallocation while building.
 #include <Eigen/Core>
@@ -140,7 +141,8 @@ inline std::int32_t decodeNeighbour(const std::int16_t*& word, std::int32_t& las
 /// Decode up to m neighbours into j[0, m), eight at a time while no escape comes up (the usual
 /// case): an 8-word load and an 8-lane prefix sum, the same integers as decodeNeighbour's adds.
 /// Returns how many were decoded (a multiple of 8, or m); the caller decodes the rest one by one.
-/// 256-bit registers, as in the sweeps: 512-bit ones here cost the sweeps ~30% (measured).
+/// 256-bit registers, as in the sweeps: 512-bit ones here made the sweeps slower
+/// (bench/results/performance.md, "Measurements behind engine/neighbour_list.hpp").
 inline int decodeNeighbours8(const std::int16_t*& word, std::int32_t& last, int m, std::int32_t* j) {
   const __m256i zero = _mm256_setzero_si256(), escape = _mm256_set1_epi16(kNeighbourEscape);
   __m256i base = _mm256_set1_epi32(last);

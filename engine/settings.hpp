@@ -72,8 +72,9 @@ struct DomainSettings {
 /// The run's health monitor (engine/diagnostics): what counts as a failed run.
 struct HealthSettings {
   long interval_steps = 20;          ///< steps between checks
-  /// |rho/rho0 - 1| above this fails the run. Not a few per cent: the paper case itself peaks at
-  /// 14% on the two particles first hit at impact (dx = 0.2 mm), a transient, not a blow-up.
+  /// |rho/rho0 - 1| above this fails the run. Not a few per cent: on the paper case the particles
+  /// hit first go above that for a moment at impact, a transient, not a blow-up (the measured
+  /// peak: cases/README.md, [health] max_density_deviation; docs/validation.md, long run).
   double maxDensityDeviation = 0.25;
   /// dt below this fraction of the first step fails the run (automatic dt only).
   double minStepFraction = 1e-3;
@@ -101,9 +102,10 @@ struct FluidBlock {
   /// a perfect lattice is not regularised until round-off grows; a little disorder lets it act.
   double positionJitter = 0.0;
   /// Disc or sphere: lattice nodes with r <= radius + radiusMargin dx are kept (dx units). 0.25 gives
-  /// the paper's 7957-particle disc at 0.2 mm, whose area N dx^2 is 1.3% above pi R^2 (2.3% at 0.4 mm,
-  /// 3.7% at 0.8 mm: an error of first order in dx). 0 keeps r <= R: N dx^2 within 0.4% of the
-  /// shape's area at every spacing measured (engine/scene_builder.cpp).
+  /// the paper's 7957-particle disc at 0.2 mm, whose area N dx^2 is above pi R^2 by an error of
+  /// first order in dx; 0 keeps r <= R, whose N dx^2 stays close to the shape's area at every
+  /// spacing measured (engine/scene_builder.cpp; the measured areas: cases/README.md, [[fluid]]
+  /// radius_margin, and docs/validation.md, Accuracy).
   double radiusMargin = 0.25;
   /// Initial velocity gradient (1/s), row a = dv_a/dx_b: v(x) = velocity + G (x - centre), with
   /// the centre of a box at its middle. Zero for a uniform velocity.
