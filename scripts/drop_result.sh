@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the README's drop-impact table and plot with one command: runs the case at
+# Reproduces the drop-impact table and plot of docs/validation.md with one command: runs the case at
 # dx = 1, 0.5 and 0.2 mm (the paper's) to T = 6 with 2 threads (about 8 minutes on 2 cores),
 # then writes bench/results/drop_width.md (table) and bench/results/drop_width.png (plot).
 # usage: [RESULT=name] bash scripts/drop_result.sh [extra sph options]

@@ -1,7 +1,7 @@
 """The paper's snapshot figures from a run folder, in ParaView: the fluid particles coloured by
 horizontal velocity (Fig. 2) and by pressure (Fig. 3) at several T, walls in grey.
 
-Batch (what scripts/figures runs; scripts/pvbatch = pvbatch offscreen under Xvfb, README "Figures"):
+Batch (what scripts/figures runs; scripts/pvbatch = pvbatch offscreen under Xvfb, docs/paraview.md):
     scripts/pvbatch io/paraview/drop_figures.py RUN_DIR [options]
   writes RUN_DIR/velocity_x.png, RUN_DIR/pressure.png and RUN_DIR/drop_figures.pvsm (a ParaView
   state of the same two views, one layout tab each: File > Load State in the GUI).
