@@ -40,24 +40,16 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   // new simulation also pay for first-touching the neighbour list's blocks and the work arrays,
   // which a run of thousands of steps pays once.
   for (int warm = 0; warm < kWarmUpSteps; ++warm) sim.advance(dt);
-  const PassTimes before = sim.passTimes();
+  std::vector<double> before;
+  for (const StepPass& p : sim.step()) before.push_back(p.seconds);
   for (auto _ : state) sim.advance(dt);
   const auto steps = static_cast<double>(state.iterations());
-  const PassTimes& t = sim.passTimes();
-  const auto perStep = [&](double PassTimes::*m) {
-    return benchmark::Counter((t.*m - before.*m) / steps);
-  };
   state.SetItemsProcessed(state.iterations() * sim.store().size());
   state.counters["particles"] = static_cast<double>(sim.store().size());
   state.counters["fluid"] = static_cast<double>(sim.store().nFluid);
-  state.counters["s_cell_list"] = perStep(&PassTimes::cellList);
-  state.counters["s_neighbour_list"] = perStep(&PassTimes::neighbourList);
-  state.counters["s_eos"] = perStep(&PassTimes::equationOfState);
-  state.counters["s_wall_pressure"] = perStep(&PassTimes::wallPressure);
-  state.counters["s_velocity_gradient"] = perStep(&PassTimes::velocityGradient);
-  state.counters["s_wall_stress"] = perStep(&PassTimes::wallStress);
-  state.counters["s_hydro"] = perStep(&PassTimes::hydro);
-  state.counters["s_integrate"] = perStep(&PassTimes::integrate);
+  // Seconds per step of each pass the scheme runs, by its name in the step table.
+  for (std::size_t k = 0; k < sim.step().size(); ++k)
+    state.counters["s_" + sim.step()[k].name] = benchmark::Counter((sim.step()[k].seconds - before[k]) / steps);
   state.counters["bytes_per_particle"] =
       static_cast<double>(sim.store().bytesAllocated() + sim.neighbours().bytesAllocated()) /
       static_cast<double>(sim.store().size());

@@ -180,10 +180,11 @@ for name, b, t in rows:
     if not b:
         continue
     share = lambda c: f"{100 * b.get(c, 0.0) / b['seconds']:.0f}%"
-    walls = (b["s_wall_pressure"] + b["s_wall_stress"]) / b["seconds"]
+    walls = (b.get("s_wall_pressure", 0.0) + b.get("s_wall_stress", 0.0)) / b["seconds"]
+    integrate = (b.get("s_kick_drift", 0.0) + b.get("s_kick", 0.0)) / b["seconds"]
     w(f"| {name} | {b['particles']:.0f} | {t} | {1e3 * b['seconds']:.3g} | {1e3 * b['cpu_seconds']:.3g} | {fmt_rate(b['items_per_second'])} | "
       f"{1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_neighbour_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
-      f"{100 * walls:.0f}% | {share('s_integrate')} |")
+      f"{100 * walls:.0f}% | {100 * integrate:.0f}% |")
 w("")
 
 # ---------------------------------------------------------------- passes

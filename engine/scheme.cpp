@@ -29,31 +29,6 @@ double transportBackgroundPressure(const Settings& settings) {
                                                                    ph.soundSpeed_ms);
 }
 
-std::vector<std::string> Scheme::passes() const {
-  std::vector<std::string> p;
-  if (particleShifting) p.push_back("particle_shifting");  // on the previous step's cell list
-  p.insert(p.end(), {"cell_list", "equation_of_state"});
-  if (walls) p.push_back("wall_pressure");
-  if (wallSlip) p.push_back("wall_slip");
-  if (stress || transportVelocity) p.push_back("neighbour_list");  // the fluid sweeps share it
-  if (stress) p.push_back(gradientCorrection ? "velocity_gradient(corrected)" : "velocity_gradient");
-  if (stress && walls) p.push_back("wall_stress");
-  if (laplacianViscosity) p.push_back("wall_velocity");
-  // One sweep computes continuity, momentum and energy; its terms are listed.
-  std::string hydro = densityDiffusion ? "hydro(continuity+density_diffusion+pressure" : "hydro(continuity+pressure";
-  if (stress) hydro += "+stress";
-  if (laplacianViscosity) hydro += "+laplacian_viscosity";
-  if (artificialViscosity) hydro += "+artificial_viscosity";
-  if (gravity) hydro += "+gravity";
-  if (energy) hydro += "+energy";
-  p.push_back(hydro + ")");
-  if (transportVelocity) {
-    p.push_back("transport_stress");
-    p.push_back("transport_acceleration");
-  }
-  return p;
-}
-
 bool Scheme::uses(Field f) const {
   switch (f) {
     case Field::Energy:

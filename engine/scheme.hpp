@@ -1,6 +1,7 @@
 #pragma once
 /// @file scheme.hpp
-/// @brief Which passes and per-pair terms a scene uses, decided once from its settings.
+/// @brief Which passes and per-pair terms a scene uses, decided once from its settings. The step
+/// table (Simulation::buildStep) runs the passes whose flags are set here.
 #include <string>
 #include <vector>
 
@@ -24,8 +25,6 @@ struct Scheme {
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
 
-  /// Pass names in the order they run each step.
-  std::vector<std::string> passes() const;
   /// Whether the scene allocates this field of the table (fields.hpp).
   bool uses(Field f) const;
   /// Names of the per-particle fields allocated: the table's it uses, then kind, id, nearest_wall.

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 #include "engine/passes/equation_of_state.hpp"
 #include "engine/passes/hydro.hpp"
@@ -23,7 +25,7 @@ namespace sph {
 
 namespace {
 
-/// Accumulates the wall-clock time of one scope into a PassTimes member.
+/// Accumulates the wall-clock time of one scope into a pass's seconds.
 class ScopedTimer {
  public:
   explicit ScopedTimer(double& sink) : sink_(sink), start_(omp_get_wtime()) {}
@@ -71,133 +73,166 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
   for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
   cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_, periodic);
   switch (scheme_.kernel) {
-    case KernelType::CubicSpline: choosePasses(kernels::CubicSpline<D>(h_)); break;
-    case KernelType::WendlandC2: choosePasses(kernels::WendlandC2<D>(h_)); break;
+    case KernelType::CubicSpline: buildStep(kernels::CubicSpline<D>(h_)); break;
+    case KernelType::WendlandC2: buildStep(kernels::WendlandC2<D>(h_)); break;
   }
   computeDerivatives();
 }
 
 template <int D>
 template <class Kernel>
-void Simulation<D>::choosePasses(const Kernel& kernel) {
-  chooseForces(kernel);
-  if (scheme_.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
-  if (scheme_.particleShifting) {
-    shifting_.emplace(settings_.numerics.particleShifting, settings_.numerics.spacing_m);
-    // The step's neighbour list when there is one: it is still the one built on these positions.
-    if (scheme_.stress)
-      shift_ = [kernel](Simulation& s, double dt) { s.shifting_->apply(s.store_, s.neighbours_, kernel, dt); };
-    else
-      shift_ = [kernel](Simulation& s, double dt) { s.shifting_->apply(s.store_, *s.cells_, kernel, dt); };
-  }
+void Simulation<D>::buildStep(const Kernel& kernel) {
+  const Scheme& sc = scheme_;
+  const Vec3& g = settings_.physics.gravity_ms2;
+  const NewtonianLaw law{settings_.physics.viscosity_Pas};
+  if (sc.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
+  if (sc.particleShifting) shifting_.emplace(settings_.numerics.particleShifting, settings_.numerics.spacing_m);
+  auto [hydro, hydroTerms] = hydroSweep(kernel);
+  struct Declared {
+    const char* name;
+    bool enabled;
+    bool forces;
+    std::function<void(double)> run;
+    std::string detail = "";
+  };
+  // The step, in the order it runs. One line a pass: its name, when the scheme runs it, whether it
+  // is part of the force evaluation, and what it does.
+  Declared table[] = {
+      // Before the drift: the cell list (or, with stress, the step's neighbour list) is still the one
+      // built on these positions, and a checkpoint between steps holds the unshifted state.
+      {"particle_shifting", sc.particleShifting, false,
+       [this, kernel](double dt) {
+         if (scheme_.stress) shifting_->apply(store_, neighbours_, kernel, dt);
+         else shifting_->apply(store_, *cells_, kernel, dt);
+       }},
+      // Adami et al.: v~_{n+1/2} = v_{n+1/2} + dt/2 a~_n; the particles drift with v~.
+      {"transport_shift", sc.transportVelocity, false,
+       [this](double dt) {
+         const Eigen::Index n = store_.nFluid;
+         const double half = 0.5 * dt;
+         for (int d = 0; d < D; ++d) {
+           double* dv = store_.vShift()[d].data();
+           const double* a = store_.aTransport()[d].data();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
+           for (Eigen::Index i = 0; i < n; ++i) dv[i] = half * a[i];
+         }
+       }},
+      {"kick_drift", true, false,
+       [this](double dt) {
+         integrator_.kickDrift(store_, dt);
+         handleEscapees();
+       }},
+      {"cell_list", true, true, [this](double) { rebuildCells(); }},
+      {"neighbour_list", sc.stress || sc.transportVelocity, true, [this](double) { neighbours_.build(store_, *cells_); }},
+      {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }},
+      {"wall_pressure", sc.walls, true,
+       [this, kernel, g](double) { wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure); }},
+      // Before the sweeps that read the walls' velocities.
+      {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, kernel); }},
+      sc.gradientCorrection
+          ? Declared{"velocity_gradient", sc.stress, true,
+                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law, std::true_type{}); },
+                     "corrected"}
+          : Declared{"velocity_gradient", sc.stress, true,
+                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law); }},
+      {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, kernel, law); }},
+      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, kernel); }},
+      {"hydro", true, true, hydro, hydroTerms},
+      // Reads this drift's shift: before the new a~.
+      {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
+      {"transport_acceleration", sc.transportVelocity, true,
+       [this, kernel](double) { transportAccelerationPass(store_, neighbours_, kernel, transportPressure_Pa_); }},
+      {"kick", true, false, [this](double dt) { integrator_.kick(store_, dt); }},
+  };
+  for (Declared& p : table)
+    if (p.enabled) step_.push_back(StepPass{p.name, p.detail, p.forces, std::move(p.run)});
 }
+
+namespace {
+
+/// A compile-time term: `on` if the scheme uses it, else `off`; the variant holds the policy.
+template <class Off, class On>
+std::variant<Off, On> term(bool used, On on, Off off = {}) {
+  if (used) return on;
+  return off;
+}
+
+/// The divergence of the deviatoric stress in the momentum equation (the velocity-gradient pass
+/// and the law compute tau); a viscous form beside the Laplacian one.
+struct StressDivergence {};
+
+}  // namespace
 
 template <int D>
 template <class Kernel>
-void Simulation<D>::chooseForces(const Kernel& kernel) {
+std::pair<std::function<void(double)>, std::string> Simulation<D>::hydroSweep(const Kernel& kernel) {
+  const Scheme& sc = scheme_;
   const PhysicsSettings& ph = settings_.physics;
-  // One dispatch per run over the compile-time terms; nothing is decided inside the loops.
-  // Each level picks one term's policy and hands it on; the innermost stores the instantiation.
-  auto withTerms = [&](auto stress, auto visc, auto laplacian, auto diffusion) {
-    constexpr bool kStress = decltype(stress)::value;
-    const int key = (scheme_.gravity ? 1 : 0) + (scheme_.energy ? 2 : 0);
-    switch (key) {
-      case 0: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, false>>(kernel, visc, laplacian, diffusion); }; break;
-      case 1: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, false>>(kernel, visc, laplacian, diffusion); }; break;
-      case 2: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, false, true>>(kernel, visc, laplacian, diffusion); }; break;
-      default: forces_ = [=](Simulation& s) { s.runForces<HydroTerms<kStress, true, true>>(kernel, visc, laplacian, diffusion); }; break;
-    }
-  };
-  auto withDiffusion = [&](auto stress, auto visc, auto laplacian) {
-    if (scheme_.densityDiffusion)
-      withTerms(stress, visc, laplacian,
-                kernels::DeltaSphDensityDiffusion(ph.densityDiffusion, h_, ph.soundSpeed_ms, ph.density_kgm3));
-    else
-      withTerms(stress, visc, laplacian, kernels::NoDensityDiffusion{});
-  };
-  auto withViscous = [&](auto visc) {
-    if (scheme_.stress)
-      withDiffusion(std::true_type{}, visc, kernels::NoLaplacianViscosity{});
-    else if (scheme_.laplacianViscosity)
-      withDiffusion(std::false_type{}, visc, kernels::LaplacianViscosity{ph.viscosity_Pas, h_});
-    else
-      withDiffusion(std::false_type{}, visc, kernels::NoLaplacianViscosity{});
-  };
-  if (scheme_.artificialViscosity)
-    withViscous(kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
-  else
-    withViscous(kernels::NoArtificialViscosity{});
+  using std::false_type, std::true_type;
+  // The sweep's terms, one variant each: std::visit compiles one sweep per combination and picks
+  // this scheme's, once. A new term is one more line here and one more parameter below.
+  const auto artificial = term<kernels::NoArtificialViscosity>(
+      sc.artificialViscosity, kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
+  const std::variant<kernels::NoLaplacianViscosity, kernels::LaplacianViscosity, StressDivergence> viscous =
+      sc.stress ? decltype(viscous){StressDivergence{}}
+      : sc.laplacianViscosity ? decltype(viscous){kernels::LaplacianViscosity{ph.viscosity_Pas, h_}}
+                              : decltype(viscous){kernels::NoLaplacianViscosity{}};
+  const auto diffusion = term<kernels::NoDensityDiffusion>(
+      sc.densityDiffusion,
+      kernels::DeltaSphDensityDiffusion(ph.densityDiffusion, h_, ph.soundSpeed_ms, ph.density_kgm3));
+  const auto gravity = term<false_type>(sc.gravity, true_type{});
+  const auto energy = term<false_type>(sc.energy, true_type{});
+
+  auto sweep = std::visit(
+      [this, kernel](const auto& visc, const auto& viscousForm, const auto& diffusion, auto gravity, auto energy) {
+        using Viscous = std::decay_t<decltype(viscousForm)>;
+        constexpr bool kStress = std::is_same_v<Viscous, StressDivergence>;
+        using Laplacian = std::conditional_t<kStress, kernels::NoLaplacianViscosity, Viscous>;
+        using Terms = HydroTerms<kStress, decltype(gravity)::value, decltype(energy)::value>;
+        Laplacian laplacian{};
+        if constexpr (!kStress) laplacian = viscousForm;
+        return std::function<void(double)>([this, kernel, visc, laplacian, diffusion](double) {
+          const Vec3& g = settings_.physics.gravity_ms2;
+          if constexpr (kStress)  // the neighbour list is built for the velocity gradient: reuse it
+            hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g, diffusion);
+          else
+            hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g, diffusion);
+        });
+      },
+      artificial, viscous, diffusion, gravity, energy);
+
+  // One sweep computes continuity, momentum and energy; its label lists the terms.
+  std::string terms = sc.densityDiffusion ? "continuity+density_diffusion+pressure" : "continuity+pressure";
+  if (sc.stress) terms += "+stress";
+  if (sc.laplacianViscosity) terms += "+laplacian_viscosity";
+  if (sc.artificialViscosity) terms += "+artificial_viscosity";
+  if (sc.gravity) terms += "+gravity";
+  if (sc.energy) terms += "+energy";
+  return {std::move(sweep), terms};
 }
 
 template <int D>
-template <class Terms, class Kernel, class Visc, class Laplacian, class Diffusion>
-void Simulation<D>::runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian,
-                              const Diffusion& diffusion) {
-  constexpr bool kStress = Terms::stress;
-  const Vec3& g = settings_.physics.gravity_ms2;
-  if (kStress || scheme_.transportVelocity) {
-    ScopedTimer t(times_.neighbourList);
-    neighbours_.build(store_, *cells_);
+void Simulation<D>::rebuildCells() {
+  // Keep fluid particles in cell order so neighbours are near in memory; the order comes from
+  // the previous build, which is still nearly right after a few steps.
+  if (steps_ > 0 && steps_ % kReorderInterval == 0) {
+    std::vector<Eigen::Index> order;
+    order.reserve(static_cast<std::size_t>(store_.nFluid));
+    const ParticleRange fluid = store_.fluid();
+    for (std::int32_t j : cells_->sorted())
+      if (fluid.contains(j)) order.push_back(j);
+    if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) store_.permuteFluid(order);
   }
-  {
-    ScopedTimer t(times_.equationOfState);
-    equationOfStatePass(store_, eos_);
-  }
-  if (scheme_.walls) {
-    ScopedTimer t(times_.wallPressure);
-    wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure);
-  }
-  if (scheme_.wallSlip) {  // before the sweeps that read the walls' velocities
-    ScopedTimer t(times_.wallSlip);
-    wallSlip_->apply(store_, *cells_, kernel);
-  }
-  if constexpr (kStress) {
-    ScopedTimer t(times_.velocityGradient);
-    if (scheme_.gradientCorrection)  // once a step, outside the loops
-      velocityGradientPass(store_, neighbours_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas}, std::true_type{});
-    else
-      velocityGradientPass(store_, neighbours_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas});
-  }
-  if constexpr (kStress) {
-    if (scheme_.walls) {
-      ScopedTimer t(times_.wallStress);
-      wallStressPass(store_, *cells_, kernel, NewtonianLaw{settings_.physics.viscosity_Pas});
-    }
-  }
-  if constexpr (Laplacian::enabled) {
-    ScopedTimer t(times_.wallVelocity);
-    wallVelocityPass(store_, *cells_, kernel);
-  }
-  {
-    ScopedTimer t(times_.hydro);
-    if constexpr (kStress)
-      hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g, diffusion);
-    else
-      hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g, diffusion);
-  }
-  if (scheme_.transportVelocity) {
-    ScopedTimer t(times_.transport);
-    transportStressPass(store_, neighbours_, kernel);  // reads this drift's shift: before the new a~
-    transportAccelerationPass(store_, neighbours_, kernel, transportPressure_Pa_);
-  }
+  cells_->build(store_);
 }
 
 template <int D>
 void Simulation<D>::computeDerivatives() {
-  {
-    ScopedTimer t(times_.cellList);
-    // Keep fluid particles in cell order so neighbours are near in memory; the order comes from
-    // the previous build, which is still nearly right after a few steps.
-    if (steps_ > 0 && steps_ % kReorderInterval == 0) {
-      std::vector<Eigen::Index> order;
-      order.reserve(static_cast<std::size_t>(store_.nFluid));
-      for (std::int32_t j : cells_->sorted())
-        if (j < store_.nFluid) order.push_back(j);
-      if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) store_.permuteFluid(order);
+  for (StepPass& p : step_)
+    if (p.forces) {
+      ScopedTimer t(p.seconds);
+      p.run(0.0);
     }
-    cells_->build(store_);
-  }
-  forces_(*this);
 }
 
 template <int D>
@@ -227,57 +262,14 @@ inline bool Simulation<D>::wrapIntoDomain(Eigen::Index i) {
 
 template <int D>
 std::vector<std::int64_t> Simulation<D>::advance(double dt) {
-  ParticleStore<D>& s = store_;
-  const Eigen::Index n = s.nFluid;
-  const double half = 0.5 * dt;
-  const bool energy = scheme_.energy;
-  if (shift_) {
-    // Before the drift: the cell list is still the one built on these positions, and a
-    // checkpoint taken between steps holds the unshifted state the resumed run starts from.
-    ScopedTimer t(times_.shifting);
-    shift_(*this, dt);
-  }
-  const bool transport = scheme_.transportVelocity;
-  Eigen::Index outside = 0;  // fluid particles outside the domain box after the drift
-  {
-    ScopedTimer t(times_.integrate);
-#pragma omp parallel for schedule(static) reduction(+ : outside) if (n >= kMinParallelStreaming)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (int d = 0; d < D; ++d) {
-        const double a = s.dvdt()[d][i];
-        const double vHalf = s.v()[d][i] + half * a;
-        s.v()[d][i] = vHalf;
-        if (transport) {
-          // Adami et al.: v~_{n+1/2} = v_{n+1/2} + dt/2 a~_n; the particle drifts with v~.
-          s.vShift()[d][i] = half * s.aTransport()[d][i];
-          s.x()[d][i] += dt * (vHalf + s.vShift()[d][i]);
-        } else {
-          s.x()[d][i] += dt * vHalf;
-        }
-        s.vPred()[d][i] = vHalf + half * a;
-      }
-      const double rhoHalf = s.rho()[i] + half * s.drhodt()[i];
-      s.rho()[i] = rhoHalf;
-      s.rhoPred()[i] = rhoHalf + half * s.drhodt()[i];
-      if (energy) s.e()[i] += half * s.dedt()[i];
-      outside += wrapIntoDomain(i) ? 0 : 1;  // here, not in a serial pass of its own
-    }
-  }
-  std::vector<std::int64_t> dropped = outside > 0 ? handleEscapees() : std::vector<std::int64_t>{};
-  computeDerivatives();
-  {
-    ScopedTimer t(times_.integrate);
-    const Eigen::Index m = s.nFluid;
-#pragma omp parallel for schedule(static) if (m >= kMinParallelStreaming)
-    for (Eigen::Index i = 0; i < m; ++i) {
-      for (int d = 0; d < D; ++d) s.v()[d][i] += half * s.dvdt()[d][i];
-      s.rho()[i] += half * s.drhodt()[i];
-      if (energy) s.e()[i] += half * s.dedt()[i];
-    }
+  dropped_.clear();
+  for (StepPass& p : step_) {
+    ScopedTimer t(p.seconds);
+    p.run(dt);
   }
   time_s_ += dt;
   ++steps_;
-  return dropped;
+  return std::move(dropped_);
 }
 
 template <int D>
@@ -292,18 +284,21 @@ void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
   store_ = std::move(store);
   time_s_ = time_s;
   steps_ = steps;
-  ScopedTimer t(times_.cellList);
   cells_->build(store_);
-  if (shift_ && scheme_.stress) neighbours_.build(store_, *cells_);  // the shifting pass reads it first
+  if (scheme_.particleShifting && scheme_.stress) neighbours_.build(store_, *cells_);  // the shifting pass reads it first
 }
 
 template <int D>
-std::vector<std::int64_t> Simulation<D>::handleEscapees() {
+void Simulation<D>::handleEscapees() {
   ParticleStore<D>& s = store_;
+  const ParticleRange fluid = s.fluid();
+  Eigen::Index outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside) if (fluid.size() >= kMinParallelStreaming)
+  for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) outside += wrapIntoDomain(i) ? 0 : 1;
+  if (outside == 0) return;
   std::vector<Eigen::Index> out;
-  for (Eigen::Index i = 0; i < s.nFluid; ++i)
+  for (Eigen::Index i = fluid.begin; i < fluid.end; ++i)
     if (!wrapIntoDomain(i)) out.push_back(i);  // (already wrapped: a second call leaves x as is)
-  if (out.empty()) return {};
   std::vector<std::int64_t> ids;
   for (Eigen::Index i : out) ids.push_back(s.id[static_cast<std::size_t>(i)]);
   if (settings_.domain.onExit == ExitPolicy::Error) {
@@ -316,7 +311,7 @@ std::vector<std::int64_t> Simulation<D>::handleEscapees() {
                           ids);
   }
   s.removeFluid(out);
-  return ids;
+  dropped_ = std::move(ids);
 }
 
 template class Simulation<2>;

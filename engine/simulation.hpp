@@ -15,9 +15,12 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/integrator.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/passes/particle_shifting.hpp"
 #include "engine/passes/wall_slip.hpp"
@@ -40,11 +43,16 @@ class DomainExitError : public std::runtime_error {
   std::vector<std::int64_t> ids_;
 };
 
-/// Seconds spent in each pass so far (wall clock).
-struct PassTimes {
-  double cellList = 0, neighbourList = 0, equationOfState = 0, wallPressure = 0, velocityGradient = 0, wallStress = 0,
-         wallVelocity = 0, hydro = 0, integrate = 0, shifting = 0, transport = 0, wallSlip = 0;  ///< hydro: continuity + momentum + energy;
-                                                                                  ///< transport: the transport-velocity passes
+/// One pass of the step, as the step table (Simulation::buildStep) declares it.
+struct StepPass {
+  std::string name;    ///< as it is timed and reported
+  std::string detail;  ///< its compile-time terms or variant, for `sph info` (empty if none)
+  bool forces;         ///< part of the force evaluation (run once more at set-up, for the initial rates)
+  std::function<void(double dt_s)> run;
+  double seconds = 0.0;  ///< wall-clock time spent in it so far
+
+  /// name(detail), as `sph info` lists it.
+  std::string label() const { return detail.empty() ? name : name + "(" + detail + ")"; }
 };
 
 template <int D>
@@ -62,7 +70,8 @@ class Simulation {
   double time() const { return time_s_; }
   long steps() const { return steps_; }
   double smoothingLength() const { return h_; }
-  const PassTimes& passTimes() const { return times_; }
+  /// The passes this scene's step runs, in order, each with the time spent in it so far.
+  const std::vector<StepPass>& step() const { return step_; }
   /// The neighbour list (empty unless the scheme has two fluid sweeps, see neighbours_).
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   /// The neighbour grid as last built (on the current positions, in the store's order).
@@ -86,13 +95,23 @@ class Simulation {
   void restore(ParticleStore<D> store, double time_s, long steps);
 
  private:
+  /// The step table: every pass declared once, with the scheme flag that enables it; the enabled
+  /// ones become step_.
+  template <class Kernel>
+  void buildStep(const Kernel& kernel);
+  /// The hydro sweep with this scheme's compile-time terms (and its label's terms).
+  template <class Kernel>
+  std::pair<std::function<void(double)>, std::string> hydroSweep(const Kernel& kernel);
+  /// The force passes alone (at set-up: the initial rates).
   void computeDerivatives();
+  /// Keep fluid particles in cell order every kReorderInterval steps, then rebuild the cell list.
+  void rebuildCells();
   /// Wrap fluid particle i back into the box on periodic axes; false if it is outside the box
   /// (or its position is NaN).
   bool wrapIntoDomain(Eigen::Index i);
-  /// After a drift that left some fluid particles outside the box: drop them (domain.on_exit =
-  /// "drop", returning their ids) or throw DomainExitError ("error").
-  std::vector<std::int64_t> handleEscapees();
+  /// After a drift: wrap the fluid particles on periodic axes, and drop those outside the box
+  /// (domain.on_exit = "drop", their ids into dropped_) or throw DomainExitError ("error").
+  void handleEscapees();
 
   Settings settings_;
   Scheme scheme_;
@@ -105,23 +124,16 @@ class Simulation {
   /// velocity gradient and hydro; transport velocity on: its two passes); with one sweep, it scans
   /// the cell list directly.
   NeighbourList<D> neighbours_;
-  /// The force passes for this scene's kernel and terms, chosen once (compile-time policies).
-  std::function<void(Simulation&)> forces_;
-  /// Particle shifting (numerics.particle_shifting > 0), with the kernel bound in; empty when off.
-  std::function<void(Simulation&, double)> shift_;
+  LeapfrogIntegrator<D> integrator_;
+  /// Particle shifting (numerics.particle_shifting > 0); empty when off.
   std::optional<ParticleShifting<D>> shifting_;
   /// Navier slip at the walls (boundary.slip_length > 0); empty when off.
   std::optional<WallSlip<D>> wallSlip_;
-  template <class Terms, class Kernel, class Visc, class Laplacian, class Diffusion>
-  void runForces(const Kernel& kernel, const Visc& visc, const Laplacian& laplacian, const Diffusion& diffusion);
-  template <class Kernel>
-  void chooseForces(const Kernel& kernel);
-  template <class Kernel>
-  void choosePasses(const Kernel& kernel);
+  std::vector<StepPass> step_;
+  std::vector<std::int64_t> dropped_;  ///< ids of the fluid particles the current step dropped
 
   double time_s_ = 0.0;
   long steps_ = 0;
-  PassTimes times_;
   static constexpr long kReorderInterval = 50;  ///< steps between cell-order permutations
 };
 

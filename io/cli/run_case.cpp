@@ -69,7 +69,7 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
              st.time.fixedStep_s ? "fixed" : fmt::format("automatic, {} x limit", st.time.autoSafety),
              st.time.end_s, static_cast<long>(std::ceil(st.time.end_s / dt)));
   std::string passes, fields;
-  for (const auto& p : sim.scheme().passes()) passes += (passes.empty() ? "" : ", ") + p;
+  for (const StepPass& p : sim.step()) passes += (passes.empty() ? "" : ", ") + p.label();
   for (const auto& f : sim.scheme().fields()) fields += (fields.empty() ? "" : ", ") + f;
   fmt::print(out, "  passes: {}\n  fields: {}\n", passes, fields);
   fmt::print(out, "  memory: {} bytes/particle, {:.1f} MiB in all\n", bytesPerParticle(sim),
@@ -341,17 +341,12 @@ int RunLoop<D>::run() {
 template <int D>
 void RunLoop<D>::printSummary(int exitCode, double wall) const {
   const double particleSteps = static_cast<double>(sim_.steps()) * static_cast<double>(sim_.store().size());
-  const PassTimes& pt = sim_.passTimes();
   std::printf("%s at t = %.6g s (T = %.4f) after %ld steps\n", exitCode == kOk ? "finished" : "stopped",
               sim_.time(), sim_.time() / c_.referenceTime_s, sim_.steps());
   std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
               particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), pr_.nextFrameIndex, opt_.outDir.c_str());
-  std::printf("pass times (s): cell_list %.2f, neighbour_list %.2f, eos %.2f, wall_pressure %.2f, velocity_gradient %.2f, "
-              "wall_stress %.2f, wall_velocity %.2f, hydro %.2f, integrate %.2f, particle_shifting %.2f",
-              pt.cellList, pt.neighbourList, pt.equationOfState, pt.wallPressure, pt.velocityGradient, pt.wallStress,
-              pt.wallVelocity, pt.hydro, pt.integrate, pt.shifting);
-  if (sim_.scheme().transportVelocity) std::printf(", transport %.2f", pt.transport);
-  if (sim_.scheme().wallSlip) std::printf(", wall_slip %.2f", pt.wallSlip);
+  std::printf("pass times (s):");
+  for (const StepPass& p : sim_.step()) std::printf("%s %s %.2f", &p == &sim_.step().front() ? "" : ",", p.name.c_str(), p.seconds);
   std::printf("\n");
   if (pr_.dropped > 0) std::printf("%ld fluid particle(s) left the domain and were dropped\n", pr_.dropped);
 }

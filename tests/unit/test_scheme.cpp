@@ -37,6 +37,14 @@ void expectSameMotion(const ParticleStore<2>& a, const ParticleStore<2>& b) {
   EXPECT_TRUE((a.p() == b.p()).all());
 }
 
+/// The passes a simulation of the coarse drop with this scheme runs each step, as `sph info` lists them.
+std::vector<std::string> passLabels(const Settings& st, const Scheme& scheme) {
+  const Simulation<2> sim(st, buildScene<2>(st), scheme);
+  std::vector<std::string> labels;
+  for (const StepPass& p : sim.step()) labels.push_back(p.label());
+  return labels;
+}
+
 }  // namespace
 
 TEST(Scheme, ResolvedFromTheCase) {
@@ -44,16 +52,18 @@ TEST(Scheme, ResolvedFromTheCase) {
   Scheme full = resolveScheme(st, true);
   EXPECT_TRUE(full.walls && full.stress && full.artificialViscosity && full.gravity && full.energy);
   EXPECT_FALSE(full.laplacianViscosity);
-  EXPECT_EQ(full.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "wall_pressure", "neighbour_list",
-                                                     "velocity_gradient", "wall_stress",
-                                                     "hydro(continuity+pressure+stress+artificial_viscosity+gravity+energy)"}));
+  EXPECT_EQ(passLabels(st, full),
+            (std::vector<std::string>{"kick_drift", "cell_list", "neighbour_list", "equation_of_state", "wall_pressure",
+                                      "velocity_gradient", "wall_stress",
+                                      "hydro(continuity+pressure+stress+artificial_viscosity+gravity+energy)", "kick"}));
   st.physics.viscosity_Pas = 0.0;
   st.physics.avAlpha = 0.0;
   st.physics.gravity_ms2 = {0, 0, 0};
   st.physics.computeEnergy = false;
   const Scheme bare = resolveScheme(st, false);
   EXPECT_FALSE(bare.walls || bare.stress || bare.artificialViscosity || bare.gravity || bare.energy);
-  EXPECT_EQ(bare.passes(), (std::vector<std::string>{"cell_list", "equation_of_state", "hydro(continuity+pressure)"}));
+  EXPECT_EQ(passLabels(st, bare), (std::vector<std::string>{"kick_drift", "cell_list", "equation_of_state",
+                                                            "hydro(continuity+pressure)", "kick"}));
   // Unused fields are not allocated.
   Simulation<2> sim(st, buildScene<2>(st));
   EXPECT_EQ(sim.store().e().size(), 0);
@@ -135,7 +145,9 @@ TEST(Scheme, NoDensityDiffusionEqualsDeltaZero) {
   // With delta = 0.1 it is in the pass list and changes the densities.
   st.physics.densityDiffusion = 0.1;
   const Scheme on = resolveScheme(st, true);
-  EXPECT_NE(on.passes().back().find("density_diffusion"), std::string::npos);
+  const auto passes = passLabels(st, on);
+  EXPECT_NE(std::find(passes.begin(), passes.end(), "hydro(continuity+density_diffusion+pressure+stress+"
+                                                    "artificial_viscosity+gravity+energy)"), passes.end());
   EXPECT_FALSE((run(st, on).rho() == run(st, off).rho()).all());
 }
 
@@ -149,7 +161,7 @@ TEST(Scheme, NoShiftingEqualsCoefficientZero) {
   // With A = 4 it runs first in each step and moves the particles.
   st.numerics.particleShifting = 4.0;
   const Scheme on = resolveScheme(st, true);
-  EXPECT_EQ(on.passes().front(), "particle_shifting");
+  EXPECT_EQ(passLabels(st, on).front(), "particle_shifting");
   EXPECT_FALSE((run(st, on).x()[1] == run(st, off).x()[1]).all());
 }
 
@@ -158,13 +170,13 @@ TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
   const Scheme off = resolveScheme(st, true);
   ASSERT_FALSE(off.transportVelocity);
   for (const auto& f : off.fields()) EXPECT_EQ(f.find("transport"), std::string::npos) << f;
-  for (const auto& p : off.passes()) EXPECT_EQ(p.find("transport"), std::string::npos) << p;
+  for (const auto& p : passLabels(st, off)) EXPECT_EQ(p.find("transport"), std::string::npos) << p;
   const Simulation<2> plain(st, buildScene<2>(st));
   EXPECT_FALSE(plain.store().isActive(Field::TransportAcceleration));
   EXPECT_EQ(plain.store().aTransport()[0].size(), 0);  // nothing allocated
   st.numerics.transportVelocity = true;
   const Scheme on = resolveScheme(st, true);
-  const auto passes = on.passes();
+  const auto passes = passLabels(st, on);
   EXPECT_NE(std::find(passes.begin(), passes.end(), "transport_acceleration"), passes.end());
   EXPECT_NE(std::find(passes.begin(), passes.end(), "transport_stress"), passes.end());
   const Simulation<2> tv(st, buildScene<2>(st));
@@ -187,7 +199,7 @@ TEST(Scheme, NoSlipPassEqualsSlipLengthZero) {
   st.physics.slipLength_m = 1e-4;
   const Scheme slip = resolveScheme(st, true);
   EXPECT_TRUE(slip.wallSlip);
-  const auto passes = slip.passes();
+  const auto passes = passLabels(st, slip);
   EXPECT_NE(std::find(passes.begin(), passes.end(), "wall_slip"), passes.end());
 
   {
