@@ -21,7 +21,8 @@ if(SPH_FUZZ)
   # a fatal check that cannot be suppressed by name, so it is left out to let the fuzzer go on.
   set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
       -fsanitize-recover=float-cast-overflow -fno-sanitize=unreachable -fno-omit-frame-pointer)
-  add_executable(fuzz_case_parser tests/fuzz/fuzz_case_parser.cpp io/case_file.cpp)
+  add_executable(fuzz_case_parser tests/fuzz/fuzz_case_parser.cpp io/case_file.cpp io/case_override.cpp
+                 io/case_schema.cpp io/toml_table_reader.cpp io/value_text.cpp)
   target_include_directories(fuzz_case_parser PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fuzz_case_parser PRIVATE TOML_HEADER_ONLY=1)
   target_compile_options(fuzz_case_parser PRIVATE ${sanitizers} -g)

@@ -1,6 +1,10 @@
 # Case files, output writers and the command-line application.
 add_library(sph_io STATIC
   case_file.cpp
+  case_override.cpp
+  case_schema.cpp
+  toml_table_reader.cpp
+  value_text.cpp
   atomic_file.cpp
   vtu_writer.cpp
   pvd_series.cpp
