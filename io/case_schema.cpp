@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <utility>
 
 namespace sph::io {
@@ -33,6 +34,37 @@ constexpr double kPerpendicularTolerance = 1e-6;  // |cos| between the vectors, 
 
 bool perpendicular(const Vec3& a, const Vec3& b) {
   return std::abs(dot(a, b)) <= kPerpendicularTolerance * norm(a) * norm(b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The keys of each shape of a [[fluid]] or [[wall]] entry. Shape k is Kind(k), and the same
+// order lists the "shape" choices in messages.
+
+enum class FluidKind { Box, Disc, Sphere };
+
+const std::vector<std::string_view> kBallGeometry = {"shape", "centre", "radius", "radius_margin"};
+const std::vector<std::string_view> kBallOther = {"velocity", "velocity_gradient", "position_jitter"};
+
+const ShapeKeys kFluidShapes[] = {
+    {"box",
+     {"shape", "min", "max"},
+     {"velocity", "velocity_gradient", "taylor_green_amplitude", "hydrostatic", "position_jitter"}},
+    {"disc", kBallGeometry, kBallOther},
+    {"sphere", kBallGeometry, kBallOther},
+};
+
+enum class WallKind { Segment, Rectangle, Box };
+
+const ShapeKeys kWallShapes[] = {
+    {"segment", {"shape", "from", "to", "normal"}, {"layers", "velocity"}},
+    {"rectangle", {"shape", "origin", "edge_u", "edge_v", "normal"}, {"layers", "velocity"}},
+    {"box", {"shape", "min", "max", "open"}, {"layers"}},
+};
+
+/// The keys of the entry's shape, or nullptr when its shape is broken.
+template <class Kind>
+const ShapeKeys* shapeOf(std::span<const ShapeKeys> shapes, std::optional<Kind> kind) {
+  return kind ? &shapes[static_cast<std::size_t>(*kind)] : nullptr;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -354,11 +386,9 @@ class CaseValidator {
   }
 
   void readFluid(const toml::table& t, std::size_t i) {
-    enum class Kind { Box, Disc, Sphere };
     TableReader r(t, fmt::format("fluid[{}]", i), problems_);
-    const auto kind = r.choice<Kind>(
-        "shape", {{"box", Kind::Box}, {"disc", Kind::Disc}, {"sphere", Kind::Sphere}},
-        Need::Required);
+    const auto kind =
+        r.choice<FluidKind>("shape", shapeChoices<FluidKind>(kFluidShapes), Need::Required);
     FluidBlock b;
     b.velocity_ms = r.vector("velocity", "m/s", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
     // Up to a quarter spacing: a box's cell-centred nodes stay inside the box, and no two nodes meet.
@@ -369,10 +399,7 @@ class CaseValidator {
 
     bool geometryOk = false;
     Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // bounding box
-    std::optional<ShapeKeys> keys;
-    if (kind == Kind::Box) {
-      keys = ShapeKeys{"box", {"shape", "min", "max", "velocity", "velocity_gradient",
-                                   "taylor_green_amplitude", "hydrostatic", "position_jitter"}};
+    if (kind == FluidKind::Box) {
       b.shape = FluidBlock::Shape::Box;
       const auto mn = r.vector("min", "m", dim_, Need::Required);
       const auto mx = r.vector("max", "m", dim_, Need::Required);
@@ -393,10 +420,7 @@ class CaseValidator {
       if (b.hydrostatic && norm(g) == 0.0)
         r.fail("hydrostatic", "", "needs a non-zero physics.gravity (the depth is measured along it)");
     } else if (kind) {
-      const bool disc = *kind == Kind::Disc;
-      keys = ShapeKeys{disc ? "disc" : "sphere",
-                       {"shape", "centre", "radius", "radius_margin", "velocity", "velocity_gradient",
-                        "position_jitter"}};
+      const bool disc = *kind == FluidKind::Disc;
       bool dimOk = true;
       if (dim_ && disc && *dim_ != 2) {
         r.fail("shape", "",
@@ -422,14 +446,12 @@ class CaseValidator {
         }
       }
     }
-    rejectForeignKeys(r, {"shape", "min", "max", "centre", "radius", "radius_margin", "velocity", "velocity_gradient",
-                          "taylor_green_amplitude", "hydrostatic", "position_jitter"},
-                      keys);
+    rejectForeignKeys(r, kFluidShapes, shapeOf(kFluidShapes, kind));
     r.reportUnknown();
 
     if (geometryOk) {
       checkInsideDomain(r.path(), lo, hi);
-      if (spacing_) checkHasParticles(r, kind == Kind::Box, lo, hi, b.radius_m);
+      if (spacing_) checkHasParticles(r, kind == FluidKind::Box, lo, hi, b.radius_m);
     }
     settings().fluids.push_back(b);
   }
@@ -495,12 +517,9 @@ class CaseValidator {
   }
 
   void readWall(const toml::table& t, std::size_t i) {
-    enum class Kind { Segment, Rectangle, Box };
     TableReader r(t, fmt::format("wall[{}]", i), problems_);
-    const auto kind = r.choice<Kind>(
-        "shape",
-        {{"segment", Kind::Segment}, {"rectangle", Kind::Rectangle}, {"box", Kind::Box}},
-        Need::Required);
+    const auto kind =
+        r.choice<WallKind>("shape", shapeChoices<WallKind>(kWallShapes), Need::Required);
     WallSpec w;
     if (auto layers = r.integer("layers", Need::Optional, "an integer >= 0")) {
       if (*layers < 0 || *layers > std::numeric_limits<int>::max()) {
@@ -510,9 +529,7 @@ class CaseValidator {
       }
     }
 
-    std::optional<ShapeKeys> keys;
-    if (kind == Kind::Segment) {
-      keys = ShapeKeys{"segment", {"shape", "from", "to", "normal", "layers", "velocity"}};
+    if (kind == WallKind::Segment) {
       w.shape = WallSpec::Shape::Segment;
       if (dim_ && *dim_ != 2) {
         r.fail("shape", "",
@@ -543,8 +560,7 @@ class CaseValidator {
         }
         w.normal = normalised(*normal);
       }
-    } else if (kind == Kind::Rectangle) {
-      keys = ShapeKeys{"rectangle", {"shape", "origin", "edge_u", "edge_v", "normal", "layers", "velocity"}};
+    } else if (kind == WallKind::Rectangle) {
       w.shape = WallSpec::Shape::Rectangle;
       if (dim_ && *dim_ != 3) {
         r.fail("shape", "",
@@ -575,8 +591,7 @@ class CaseValidator {
         r.fail("edge_v", "m",
                fmt::format("must not be parallel to {}", r.keyPath("edge_u")));
       }
-    } else if (kind == Kind::Box) {
-      keys = ShapeKeys{"box", {"shape", "min", "max", "open", "layers"}};
+    } else if (kind == WallKind::Box) {
       w.shape = WallSpec::Shape::Box;
       const auto mn = r.vector("min", "m", dim_, Need::Required);
       const auto mx = r.vector("max", "m", dim_, Need::Required);
@@ -585,7 +600,7 @@ class CaseValidator {
       ordered(r, mn, mx, "m");
       w.openFaces = readOpenFaces(r);
     }
-    if (kind == Kind::Segment || kind == Kind::Rectangle) {
+    if (kind == WallKind::Segment || kind == WallKind::Rectangle) {
       if (auto v = r.vector("velocity", "m/s", dim_, Need::Optional)) {
         w.velocity_ms = *v;
         // The wall's particles stay put, so only a sliding (tangential) motion is consistent.
@@ -596,9 +611,7 @@ class CaseValidator {
                              r.keyPath("normal")));
       }
     }
-    rejectForeignKeys(r, {"shape", "from", "to", "normal", "origin", "edge_u", "edge_v", "min",
-                          "max", "open", "layers", "velocity"},
-                      keys);
+    rejectForeignKeys(r, kWallShapes, shapeOf(kWallShapes, kind));
     r.reportUnknown();
     settings().walls.push_back(w);
   }

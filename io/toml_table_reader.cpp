@@ -206,20 +206,33 @@ std::optional<double> TableReader::asNumber(const toml::node& n) {
   return std::nullopt;
 }
 
-void rejectForeignKeys(TableReader& r, const std::vector<std::string_view>& allKeys,
-                       const std::optional<ShapeKeys>& shape) {
+void rejectForeignKeys(TableReader& r, std::span<const ShapeKeys> shapes, const ShapeKeys* shape) {
+  // Every shape's geometry keys, then every shape's other keys, each key once.
+  std::vector<std::string_view> allKeys;
+  const auto addNew = [&](const std::vector<std::string_view>& keys) {
+    for (const auto key : keys) {
+      if (std::find(allKeys.begin(), allKeys.end(), key) == allKeys.end()) allKeys.push_back(key);
+    }
+  };
+  for (const ShapeKeys& s : shapes) addNew(s.geometry);
+  for (const ShapeKeys& s : shapes) addNew(s.other);
+
+  std::vector<std::string_view> ownKeys;
+  if (shape) {
+    ownKeys = shape->geometry;
+    ownKeys.insert(ownKeys.end(), shape->other.begin(), shape->other.end());
+  }
   for (const auto key : allKeys) {
     if (!shape) {
       r.claim(key);  // shape itself is broken (reported); do not pile on
       continue;
     }
-    if (std::find(shape->keys.begin(), shape->keys.end(), key) != shape->keys.end()) continue;
+    if (std::find(ownKeys.begin(), ownKeys.end(), key) != ownKeys.end()) continue;
     r.claim(key);
     if (!r.has(key)) continue;
     std::string list;
-    for (const auto k : shape->keys) list += (list.empty() ? "" : ", ") + std::string(k);
-    r.fail(key, "",
-           fmt::format("not a key of shape \"{}\" (its keys: {})", shape->shapeName, list));
+    for (const auto k : ownKeys) list += (list.empty() ? "" : ", ") + std::string(k);
+    r.fail(key, "", fmt::format("not a key of shape \"{}\" (its keys: {})", shape->name, list));
   }
 }
 

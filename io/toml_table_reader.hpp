@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -109,15 +110,26 @@ class TableReader {
   std::vector<std::string> known_;
 };
 
-/// The keys valid for one shape of a [[fluid]] or [[wall]] entry.
+/// The keys valid for one shape of a [[fluid]] or [[wall]] entry, each written once: `geometry`
+/// (shape and the keys that place it) and `other` (what the entry carries besides). A shape's keys
+/// are the two lists in that order; keys of other shapes are checked geometry first.
 struct ShapeKeys {
-  std::string_view shapeName;
-  std::vector<std::string_view> keys;
+  std::string_view name;
+  std::vector<std::string_view> geometry;
+  std::vector<std::string_view> other;
 };
 
-/// Reports keys that belong to another shape (e.g. radius on a box) with a clearer message than
-/// "unknown key", and claims them so reportUnknown() does not repeat them.
-void rejectForeignKeys(TableReader& r, const std::vector<std::string_view>& allKeys,
-                       const std::optional<ShapeKeys>& shape);
+/// The shape names as TableReader::choice() takes them: shape k stands for Kind(k).
+template <class Kind>
+std::vector<std::pair<std::string_view, Kind>> shapeChoices(std::span<const ShapeKeys> shapes) {
+  std::vector<std::pair<std::string_view, Kind>> names;
+  for (std::size_t k = 0; k < shapes.size(); ++k) names.emplace_back(shapes[k].name, static_cast<Kind>(k));
+  return names;
+}
+
+/// Reports keys that belong to another of `shapes` (e.g. radius on a box) with a clearer message
+/// than "unknown key", and claims them so reportUnknown() does not repeat them. `shape` is the
+/// entry's own, or nullptr when its shape is broken (already reported).
+void rejectForeignKeys(TableReader& r, std::span<const ShapeKeys> shapes, const ShapeKeys* shape);
 
 }  // namespace sph::io
