@@ -385,6 +385,12 @@ class CaseValidator {
     }
   }
 
+  /// A bounding box, [lo, hi] along each axis.
+  struct Bounds {
+    Vec3 lo{0, 0, 0};
+    Vec3 hi{0, 0, 0};
+  };
+
   void readFluid(const toml::table& t, std::size_t i) {
     TableReader r(t, fmt::format("fluid[{}]", i), problems_);
     const auto kind =
@@ -397,63 +403,70 @@ class CaseValidator {
       if (auto g = r.matrix("velocity_gradient", "1/s", *dim_)) b.velocityGradient_1s = *g;
     }
 
-    bool geometryOk = false;
-    Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // bounding box
+    std::optional<Bounds> bounds;  // empty when the geometry is broken (reported)
     if (kind == FluidKind::Box) {
-      b.shape = FluidBlock::Shape::Box;
-      const auto mn = r.vector("min", "m", dim_, Need::Required);
-      const auto mx = r.vector("max", "m", dim_, Need::Required);
-      if (mn) b.min = *mn;
-      if (mx) b.max = *mx;
-      if (ordered(r, mn, mx, "m")) {
-        geometryOk = true;
-        lo = *mn;
-        hi = *mx;
-      }
-      if (auto u = r.number("taylor_green_amplitude", "m/s", Need::Optional, kPositive)) {
-        b.taylorGreen = true;
-        b.taylorGreenAmplitude_ms = *u;
-        if (dim_ && *dim_ != 2) r.fail("taylor_green_amplitude", "m/s", "needs case.dimension = 2");
-      }
-      b.hydrostatic = r.boolean("hydrostatic").value_or(false);
-      const Vec3& g = settings().physics.gravity_ms2;
-      if (b.hydrostatic && norm(g) == 0.0)
-        r.fail("hydrostatic", "", "needs a non-zero physics.gravity (the depth is measured along it)");
+      bounds = readFluidBox(r, b);
     } else if (kind) {
-      const bool disc = *kind == FluidKind::Disc;
-      bool dimOk = true;
-      if (dim_ && disc && *dim_ != 2) {
-        r.fail("shape", "",
-               fmt::format("a disc needs case.dimension = 2, but it is {}; use \"sphere\"", *dim_));
-        dimOk = false;
-      } else if (dim_ && !disc && *dim_ != 3) {
-        r.fail("shape", "",
-               fmt::format("a sphere needs case.dimension = 3, but it is {}; use \"disc\"", *dim_));
-        dimOk = false;
-      }
-      b.shape = FluidBlock::Shape::Ball;
-      const auto c = r.vector("centre", "m", dim_, Need::Required);
-      const auto radius = r.number("radius", "m", Need::Required, kPositive);
-      if (c) b.centre = *c;
-      if (radius) b.radius_m = *radius;
-      // Within half a spacing either way: beyond it the cut moves past a whole ring of nodes.
-      b.radiusMargin = r.number("radius_margin", "spacings", Need::Optional, inClosedRange(-0.5, 0.5)).value_or(0.25);
-      if (c && radius && dimOk && dim_) {
-        geometryOk = true;
-        for (int a = 0; a < *dim_; ++a) {
-          lo[a] = (*c)[a] - *radius;
-          hi[a] = (*c)[a] + *radius;
-        }
-      }
+      bounds = readBall(r, b, *kind == FluidKind::Disc);
     }
     rejectForeignKeys(r, kFluidShapes, shapeOf(kFluidShapes, kind));
     r.reportUnknown();
 
-    if (geometryOk) {
-      checkInsideDomain(r.path(), lo, hi);
-      if (spacing_) checkHasParticles(r, kind == FluidKind::Box, lo, hi, b.radius_m);
+    if (bounds) {
+      checkInsideDomain(r.path(), bounds->lo, bounds->hi);
+      if (spacing_) checkHasParticles(r, kind == FluidKind::Box, bounds->lo, bounds->hi, b.radius_m);
     }
     settings().fluids.push_back(b);
+  }
+
+  std::optional<Bounds> readFluidBox(TableReader& r, FluidBlock& b) {
+    b.shape = FluidBlock::Shape::Box;
+    const auto mn = r.vector("min", "m", dim_, Need::Required);
+    const auto mx = r.vector("max", "m", dim_, Need::Required);
+    if (mn) b.min = *mn;
+    if (mx) b.max = *mx;
+    std::optional<Bounds> bounds;
+    if (ordered(r, mn, mx, "m")) bounds = Bounds{*mn, *mx};
+    if (auto u = r.number("taylor_green_amplitude", "m/s", Need::Optional, kPositive)) {
+      b.taylorGreen = true;
+      b.taylorGreenAmplitude_ms = *u;
+      if (dim_ && *dim_ != 2) r.fail("taylor_green_amplitude", "m/s", "needs case.dimension = 2");
+    }
+    b.hydrostatic = r.boolean("hydrostatic").value_or(false);
+    const Vec3& g = settings().physics.gravity_ms2;
+    if (b.hydrostatic && norm(g) == 0.0)
+      r.fail("hydrostatic", "", "needs a non-zero physics.gravity (the depth is measured along it)");
+    return bounds;
+  }
+
+  /// A disc (2D) or a sphere (3D).
+  std::optional<Bounds> readBall(TableReader& r, FluidBlock& b, bool disc) {
+    const bool dimOk = disc ? shapeNeedsDimension(r, "disc", 2, "\"sphere\"")
+                            : shapeNeedsDimension(r, "sphere", 3, "\"disc\"");
+    b.shape = FluidBlock::Shape::Ball;
+    const auto c = r.vector("centre", "m", dim_, Need::Required);
+    const auto radius = r.number("radius", "m", Need::Required, kPositive);
+    if (c) b.centre = *c;
+    if (radius) b.radius_m = *radius;
+    // Within half a spacing either way: beyond it the cut moves past a whole ring of nodes.
+    b.radiusMargin = r.number("radius_margin", "spacings", Need::Optional, inClosedRange(-0.5, 0.5)).value_or(0.25);
+    if (!c || !radius || !dimOk || !dim_) return std::nullopt;
+    Bounds bounds;
+    for (int a = 0; a < *dim_; ++a) {
+      bounds.lo[a] = (*c)[a] - *radius;
+      bounds.hi[a] = (*c)[a] + *radius;
+    }
+    return bounds;
+  }
+
+  /// A shape made for one dimension only; false (and reported) in the other.
+  bool shapeNeedsDimension(TableReader& r, std::string_view shape, int dim,
+                           std::string_view instead) {
+    if (!dim_ || *dim_ == dim) return true;
+    r.fail("shape", "",
+           fmt::format("a {} needs case.dimension = {}, but it is {}; use {}", shape, dim, *dim_,
+                       instead));
+    return false;
   }
 
   void checkInsideDomain(const std::string& path, const Vec3& lo, const Vec3& hi) {
@@ -528,92 +541,99 @@ class CaseValidator {
         w.layers = static_cast<int>(*layers);
       }
     }
-
     if (kind == WallKind::Segment) {
-      w.shape = WallSpec::Shape::Segment;
-      if (dim_ && *dim_ != 2) {
-        r.fail("shape", "",
-               fmt::format("a segment needs case.dimension = 2, but it is {}; use \"rectangle\" "
-                           "or \"box\"",
-                           *dim_));
-      }
-      const auto from = r.vector("from", "m", dim_, Need::Required);
-      const auto to = r.vector("to", "m", dim_, Need::Required);
-      const auto normal = nonZero(r, "normal", "");
-      if (from) w.from = *from;
-      if (to) w.to = *to;
-      std::optional<Vec3> along;
-      if (from && to) {
-        along = sub(*to, *from);
-        if (norm(*along) == 0.0) {
-          r.fail("to", "m", fmt::format("must differ from {}", r.keyPath("from")));
-          along.reset();
-        }
-      }
-      if (normal) {
-        if (along && !perpendicular(*normal, *along)) {
-          r.fail("normal", "",
-                 fmt::format("must be perpendicular to {} - {} = {} m (within {} relative)",
-                             r.keyPath("to"), r.keyPath("from"),
-                             formatVec(*along, dim_.value_or(3), true),
-                             plain(kPerpendicularTolerance)));
-        }
-        w.normal = normalised(*normal);
-      }
+      readSegment(r, w);
     } else if (kind == WallKind::Rectangle) {
-      w.shape = WallSpec::Shape::Rectangle;
-      if (dim_ && *dim_ != 3) {
-        r.fail("shape", "",
-               fmt::format("a rectangle needs case.dimension = 3, but it is {}; use \"segment\" "
-                           "or \"box\"",
-                           *dim_));
-      }
-      const auto origin = r.vector("origin", "m", dim_, Need::Required);
-      const auto u = nonZero(r, "edge_u", "m");
-      const auto v = nonZero(r, "edge_v", "m");
-      const auto normal = nonZero(r, "normal", "");
-      if (origin) w.origin = *origin;
-      if (u) w.edgeU = *u;
-      if (v) w.edgeV = *v;
-      if (normal) {
-        for (const auto& [key, edge] : {std::pair{"edge_u", u}, std::pair{"edge_v", v}}) {
-          if (edge && !perpendicular(*normal, *edge)) {
-            r.fail("normal", "",
-                   fmt::format("must be perpendicular to {} = {} m (within {} relative)",
-                               r.keyPath(key), formatVec(*edge, 3),
-                               plain(kPerpendicularTolerance)));
-          }
-        }
-        w.normal = normalised(*normal);
-      }
-      // Parallel edges span no area.
-      if (u && v && norm(cross(*u, *v)) <= kPerpendicularTolerance * norm(*u) * norm(*v)) {
-        r.fail("edge_v", "m",
-               fmt::format("must not be parallel to {}", r.keyPath("edge_u")));
-      }
+      readRectangle(r, w);
     } else if (kind == WallKind::Box) {
-      w.shape = WallSpec::Shape::Box;
-      const auto mn = r.vector("min", "m", dim_, Need::Required);
-      const auto mx = r.vector("max", "m", dim_, Need::Required);
-      if (mn) w.min = *mn;
-      if (mx) w.max = *mx;
-      ordered(r, mn, mx, "m");
-      w.openFaces = readOpenFaces(r);
+      readWallBox(r, w);
     }
-    if (kind == WallKind::Segment || kind == WallKind::Rectangle) {
-      if (auto v = r.vector("velocity", "m/s", dim_, Need::Optional)) {
-        w.velocity_ms = *v;
-        // The wall's particles stay put, so only a sliding (tangential) motion is consistent.
-        if (norm(w.normal) > 0.0 && norm(*v) > 0.0 && !perpendicular(w.normal, *v))
-          r.fail("velocity", "m/s",
-                 fmt::format("must be tangential to the wall, i.e. perpendicular to {} (a wall "
-                             "moving along its normal is not supported)",
-                             r.keyPath("normal")));
-      }
-    }
+    if (kind == WallKind::Segment || kind == WallKind::Rectangle) readSlidingVelocity(r, w);
     rejectForeignKeys(r, kWallShapes, shapeOf(kWallShapes, kind));
     r.reportUnknown();
     settings().walls.push_back(w);
+  }
+
+  /// A 2D wall from `from` to `to`, facing the fluid along `normal`.
+  void readSegment(TableReader& r, WallSpec& w) {
+    w.shape = WallSpec::Shape::Segment;
+    shapeNeedsDimension(r, "segment", 2, "\"rectangle\" or \"box\"");
+    const auto from = r.vector("from", "m", dim_, Need::Required);
+    const auto to = r.vector("to", "m", dim_, Need::Required);
+    const auto normal = nonZero(r, "normal", "");
+    if (from) w.from = *from;
+    if (to) w.to = *to;
+    std::optional<Vec3> along;
+    if (from && to) {
+      along = sub(*to, *from);
+      if (norm(*along) == 0.0) {
+        r.fail("to", "m", fmt::format("must differ from {}", r.keyPath("from")));
+        along.reset();
+      }
+    }
+    if (normal) {
+      if (along && !perpendicular(*normal, *along)) {
+        r.fail("normal", "",
+               fmt::format("must be perpendicular to {} - {} = {} m (within {} relative)",
+                           r.keyPath("to"), r.keyPath("from"),
+                           formatVec(*along, dim_.value_or(3), true),
+                           plain(kPerpendicularTolerance)));
+      }
+      w.normal = normalised(*normal);
+    }
+  }
+
+  /// A 3D parallelogram: `origin` plus the two edges, facing the fluid along `normal`.
+  void readRectangle(TableReader& r, WallSpec& w) {
+    w.shape = WallSpec::Shape::Rectangle;
+    shapeNeedsDimension(r, "rectangle", 3, "\"segment\" or \"box\"");
+    const auto origin = r.vector("origin", "m", dim_, Need::Required);
+    const auto u = nonZero(r, "edge_u", "m");
+    const auto v = nonZero(r, "edge_v", "m");
+    const auto normal = nonZero(r, "normal", "");
+    if (origin) w.origin = *origin;
+    if (u) w.edgeU = *u;
+    if (v) w.edgeV = *v;
+    if (normal) {
+      for (const auto& [key, edge] : {std::pair{"edge_u", u}, std::pair{"edge_v", v}}) {
+        if (edge && !perpendicular(*normal, *edge)) {
+          r.fail("normal", "",
+                 fmt::format("must be perpendicular to {} = {} m (within {} relative)",
+                             r.keyPath(key), formatVec(*edge, 3),
+                             plain(kPerpendicularTolerance)));
+        }
+      }
+      w.normal = normalised(*normal);
+    }
+    // Parallel edges span no area.
+    if (u && v && norm(cross(*u, *v)) <= kPerpendicularTolerance * norm(*u) * norm(*v)) {
+      r.fail("edge_v", "m",
+             fmt::format("must not be parallel to {}", r.keyPath("edge_u")));
+    }
+  }
+
+  /// A closed container with inner faces at min and max, some faces possibly open.
+  void readWallBox(TableReader& r, WallSpec& w) {
+    w.shape = WallSpec::Shape::Box;
+    const auto mn = r.vector("min", "m", dim_, Need::Required);
+    const auto mx = r.vector("max", "m", dim_, Need::Required);
+    if (mn) w.min = *mn;
+    if (mx) w.max = *mx;
+    ordered(r, mn, mx, "m");
+    w.openFaces = readOpenFaces(r);
+  }
+
+  /// The optional surface velocity of a segment or rectangle (after its normal is read).
+  void readSlidingVelocity(TableReader& r, WallSpec& w) {
+    if (auto v = r.vector("velocity", "m/s", dim_, Need::Optional)) {
+      w.velocity_ms = *v;
+      // The wall's particles stay put, so only a sliding (tangential) motion is consistent.
+      if (norm(w.normal) > 0.0 && norm(*v) > 0.0 && !perpendicular(w.normal, *v))
+        r.fail("velocity", "m/s",
+               fmt::format("must be tangential to the wall, i.e. perpendicular to {} (a wall "
+                           "moving along its normal is not supported)",
+                           r.keyPath("normal")));
+    }
   }
 
   static Vec3 normalised(const Vec3& v) {
