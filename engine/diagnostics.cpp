@@ -6,7 +6,72 @@
 
 #include <fmt/format.h>
 
+#include "engine/reduction.hpp"
+
 namespace sph {
+
+namespace {
+
+/// measureFluid's sums and extremes over the fluid (in index order: the sums are floating point).
+template <int D>
+struct FluidSums {
+  const ParticleStore<D>* s;
+  const Settings* settings;
+  bool energy;
+  static constexpr bool kOrderIndependent = false;
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
+  double maxPressure_Pa = -std::numeric_limits<double>::max();
+  double minDensity = std::numeric_limits<double>::max(), maxDensity = -minDensity;
+  double maxSpeed_ms = 0.0, kinetic_J = 0.0, potential_J = 0.0, internal_J = 0.0;
+  std::array<double, 3> momentum{};
+
+  void add(Eigen::Index i) {
+    const auto x = s->x(), v = s->v();
+    xmin = std::min(xmin, x[0][i]);
+    xmax = std::max(xmax, x[0][i]);
+    zmin = std::min(zmin, x[D - 1][i]);
+    zmax = std::max(zmax, x[D - 1][i]);
+    maxPressure_Pa = std::max(maxPressure_Pa, s->p()[i]);
+    minDensity = std::min(minDensity, s->rho()[i]);
+    maxDensity = std::max(maxDensity, s->rho()[i]);
+    double v2 = 0.0, gx = 0.0;
+    for (int d = 0; d < D; ++d) {
+      v2 += v[d][i] * v[d][i];
+      gx += settings->physics.gravity_ms2[d] * x[d][i];
+      momentum[d] += s->m()[i] * v[d][i];
+    }
+    maxSpeed_ms = std::max(maxSpeed_ms, std::sqrt(v2));
+    kinetic_J += 0.5 * s->m()[i] * v2;
+    potential_J -= s->m()[i] * gx;
+    if (energy) internal_J += s->m()[i] * s->e()[i];
+  }
+  void merge(const FluidSums& o) {
+    xmin = std::min(xmin, o.xmin);
+    xmax = std::max(xmax, o.xmax);
+    zmin = std::min(zmin, o.zmin);
+    zmax = std::max(zmax, o.zmax);
+    maxPressure_Pa = std::max(maxPressure_Pa, o.maxPressure_Pa);
+    minDensity = std::min(minDensity, o.minDensity);
+    maxDensity = std::max(maxDensity, o.maxDensity);
+    maxSpeed_ms = std::max(maxSpeed_ms, o.maxSpeed_ms);
+    kinetic_J += o.kinetic_J;
+    potential_J += o.potential_J;
+    internal_J += o.internal_J;
+    for (int d = 0; d < 3; ++d) momentum[d] += o.momentum[d];
+  }
+};
+
+/// The largest wall pressure.
+template <int D>
+struct LargestPressure {
+  const ParticleStore<D>* s;
+  double p_Pa = 0.0;
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index i) { p_Pa = std::max(p_Pa, s->p()[i]); }
+  void merge(const LargestPressure& o) { p_Pa = std::max(p_Pa, o.p_Pa); }
+};
+
+}  // namespace
 
 template <int D>
 FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
@@ -14,34 +79,18 @@ FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
   st.fluidParticles = s.nFluid;
   const double dx = settings.numerics.spacing_m;
   if (s.nFluid == 0) return st;
-  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
-  st.maxPressure_Pa = -std::numeric_limits<double>::max();
-  st.minDensity = std::numeric_limits<double>::max();
-  st.maxDensity = -st.minDensity;
-  const bool energy = s.isActive(Field::Energy);
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-    xmin = std::min(xmin, s.x()[0][i]);
-    xmax = std::max(xmax, s.x()[0][i]);
-    zmin = std::min(zmin, s.x()[D - 1][i]);
-    zmax = std::max(zmax, s.x()[D - 1][i]);
-    st.maxPressure_Pa = std::max(st.maxPressure_Pa, s.p()[i]);
-    st.minDensity = std::min(st.minDensity, s.rho()[i]);
-    st.maxDensity = std::max(st.maxDensity, s.rho()[i]);
-    double v2 = 0.0, gx = 0.0;
-    for (int d = 0; d < D; ++d) {
-      v2 += s.v()[d][i] * s.v()[d][i];
-      gx += settings.physics.gravity_ms2[d] * s.x()[d][i];
-      st.momentum[d] += s.m()[i] * s.v()[d][i];
-    }
-    st.maxSpeed_ms = std::max(st.maxSpeed_ms, std::sqrt(v2));
-    st.kineticEnergy_J += 0.5 * s.m()[i] * v2;
-    st.potentialEnergy_J -= s.m()[i] * gx;
-    if (energy) st.internalEnergy_J += s.m()[i] * s.e()[i];
-  }
-  st.width_m = xmax - xmin + dx;
-  st.height_m = zmax - zmin + dx;
-  for (Eigen::Index w = s.wallBegin(); w < s.wallEnd(); ++w)
-    st.maxWallPressure_Pa = std::max(st.maxWallPressure_Pa, s.p()[w]);
+  const FluidSums<D> sums = reduceOver(s.fluid(), FluidSums<D>{&s, &settings, s.isActive(Field::Energy)});
+  st.maxPressure_Pa = sums.maxPressure_Pa;
+  st.minDensity = sums.minDensity;
+  st.maxDensity = sums.maxDensity;
+  for (int d = 0; d < D; ++d) st.momentum[d] = sums.momentum[d];
+  st.maxSpeed_ms = sums.maxSpeed_ms;
+  st.kineticEnergy_J = sums.kinetic_J;
+  st.potentialEnergy_J = sums.potential_J;
+  st.internalEnergy_J = sums.internal_J;
+  st.width_m = sums.xmax - sums.xmin + dx;
+  st.height_m = sums.zmax - sums.zmin + dx;
+  st.maxWallPressure_Pa = reduceOver(s.walls(), LargestPressure<D>{&s}).p_Pa;
   const double rho0 = settings.physics.density_kgm3;
   st.maxDensityDeviation = std::max(std::abs(st.maxDensity / rho0 - 1.0), std::abs(st.minDensity / rho0 - 1.0));
   st.insideWalls = static_cast<std::int64_t>(particlesInsideWalls(s, settings).size());

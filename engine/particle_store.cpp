@@ -114,6 +114,16 @@ void ParticleStore<D>::permuteFluid(const std::vector<Eigen::Index>& order) {
 }
 
 template <int D>
+std::vector<std::string> ParticleStore<D>::fieldNames() const {
+  std::vector<std::string> names;
+  for (const FieldInfo& f : kFields)
+    if (isActive(f.field)) names.emplace_back(f.name);
+  names.insert(names.end(), {"kind", "id"});
+  if (nWall > 0) names.push_back("nearest_wall");
+  return names;
+}
+
+template <int D>
 std::size_t ParticleStore<D>::bytesAllocated() const {
   std::size_t bytes = 0;
   for (const auto& field : columns_)

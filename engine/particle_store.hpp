@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -136,6 +137,10 @@ struct ParticleStore {
 
   /// Reorder the fluid range by `order` (new position k holds old particle order[k]).
   void permuteFluid(const std::vector<Eigen::Index>& order);
+
+  /// Names of the allocated fields: the table's (fields.hpp) in its order, then kind, id and, with
+  /// walls, nearest_wall.
+  std::vector<std::string> fieldNames() const;
 
   /// Bytes held by allocated per-particle arrays (capacity not counted).
   std::size_t bytesAllocated() const;

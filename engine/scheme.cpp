@@ -29,25 +29,4 @@ double transportBackgroundPressure(const Settings& settings) {
                                                                    ph.soundSpeed_ms);
 }
 
-bool Scheme::uses(Field f) const {
-  switch (f) {
-    case Field::Energy:
-    case Field::EnergyRate: return energy;
-    case Field::Stress: return stress;
-    case Field::NoSlipVelocity: return laplacianViscosity;
-    case Field::TransportAcceleration:
-    case Field::TransportShift: return transportVelocity;
-    default: return !fieldInfo(f).optional;
-  }
-}
-
-std::vector<std::string> Scheme::fields() const {
-  std::vector<std::string> f;
-  for (const FieldInfo& info : kFields)
-    if (uses(info.field)) f.emplace_back(info.name);
-  f.insert(f.end(), {"kind", "id"});
-  if (walls) f.push_back("nearest_wall");
-  return f;
-}
-
 }  // namespace sph

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/fields.hpp"
 #include "engine/settings.hpp"
 
 namespace sph {
@@ -25,10 +24,6 @@ struct Scheme {
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
 
-  /// Whether the scene allocates this field of the table (fields.hpp).
-  bool uses(Field f) const;
-  /// Names of the per-particle fields allocated: the table's it uses, then kind, id, nearest_wall.
-  std::vector<std::string> fields() const;
 };
 
 Scheme resolveScheme(const Settings& settings, bool sceneHasWalls);

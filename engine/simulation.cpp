@@ -66,8 +66,6 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
       transportPressure_Pa_(transportBackgroundPressure(settings)),
       eos_(settings.physics.density_kgm3, settings.physics.soundSpeed_ms, settings.physics.gamma,
            settings.physics.backgroundPressure_Pa) {
-  for (const FieldInfo& f : kFields)
-    if (scheme_.uses(f.field) && !store_.isActive(f.field)) store_.activate(f.field);
   const auto [lo, hi] = gridBox(store_, settings_);
   typename CellList<D>::Periodic periodic{};
   for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
@@ -94,6 +92,7 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
     bool forces;
     std::function<void(double)> run;
     std::string detail = "";
+    std::vector<Field> writes = {};  ///< the optional fields it writes: allocated when it runs
   };
   // The step, in the order it runs. One line a pass: its name, when the scheme runs it, whether it
   // is part of the force evaluation, and what it does.
@@ -116,7 +115,8 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
            for (Eigen::Index i = 0; i < n; ++i) dv[i] = half * a[i];
          }
-       }},
+       },
+       "", {Field::TransportShift}},
       {"kick_drift", true, false,
        [this](double dt) {
          integrator_.kickDrift(store_, dt);
@@ -132,20 +132,27 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
       sc.gradientCorrection
           ? Declared{"velocity_gradient", sc.stress, true,
                      [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law, std::true_type{}); },
-                     "corrected"}
+                     "corrected", law.writes()}
           : Declared{"velocity_gradient", sc.stress, true,
-                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law); }},
-      {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, kernel, law); }},
-      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, kernel); }},
-      {"hydro", true, true, hydro, hydroTerms},
+                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law); }, "",
+                     law.writes()},
+      {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, kernel, law); },
+       "", law.writes()},
+      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, kernel); },
+       "", {Field::NoSlipVelocity}},
+      {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
       // Reads this drift's shift: before the new a~.
       {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
       {"transport_acceleration", sc.transportVelocity, true,
-       [this, kernel](double) { transportAccelerationPass(store_, neighbours_, kernel, transportPressure_Pa_); }},
+       [this, kernel](double) { transportAccelerationPass(store_, neighbours_, kernel, transportPressure_Pa_); }, "",
+       {Field::TransportAcceleration}},
       {"kick", true, false, [this](double dt) { integrator_.kick(store_, dt); }},
   };
-  for (Declared& p : table)
-    if (p.enabled) step_.push_back(StepPass{p.name, p.detail, p.forces, std::move(p.run)});
+  for (Declared& p : table) {
+    if (!p.enabled) continue;
+    for (Field f : p.writes) activate(f);
+    step_.push_back(StepPass{p.name, p.detail, p.forces, std::move(p.run)});
+  }
 }
 
 namespace {
@@ -209,6 +216,14 @@ std::pair<std::function<void(double)>, std::string> Simulation<D>::hydroSweep(co
   if (sc.gravity) terms += "+gravity";
   if (sc.energy) terms += "+energy";
   return {std::move(sweep), terms};
+}
+
+template <int D>
+void Simulation<D>::activate(Field f) {
+  if (!store_.isActive(f)) store_.activate(f);
+  // A rate comes with the field it evolves.
+  for (const FieldInfo& e : kFields)
+    if (e.role == Role::Evolved && e.rate == f && !store_.isActive(e.field)) store_.activate(e.field);
 }
 
 template <int D>

@@ -102,6 +102,8 @@ class Simulation {
   /// The hydro sweep with this scheme's compile-time terms (and its label's terms).
   template <class Kernel>
   std::pair<std::function<void(double)>, std::string> hydroSweep(const Kernel& kernel);
+  /// Allocate an optional field a pass writes (and, for a rate, the field it evolves).
+  void activate(Field f);
   /// The force passes alone (at set-up: the initial rates).
   void computeDerivatives();
   /// Keep fluid particles in cell order every kReorderInterval steps, then rebuild the cell list.

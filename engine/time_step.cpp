@@ -1,6 +1,6 @@
 #include "engine/time_step.hpp"
 
-#include "engine/parallel.hpp"
+#include "engine/reduction.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,21 +24,36 @@ std::string StepLimits::describe() const {
   return buf;
 }
 
+namespace {
+
+/// The largest |v|^2 and |a|^2 of the fluid.
+template <int D>
+struct Largest {
+  const ParticleStore<D>* s;
+  double v2 = 0.0, a2 = 0.0;
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index i) {
+    double vi2 = 0.0, ai2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      vi2 += s->v()[d][i] * s->v()[d][i];
+      ai2 += s->dvdt()[d][i] * s->dvdt()[d][i];
+    }
+    v2 = std::max(v2, vi2);
+    a2 = std::max(a2, ai2);
+  }
+  void merge(const Largest& o) {
+    v2 = std::max(v2, o.v2);
+    a2 = std::max(a2, o.a2);
+  }
+};
+
+}  // namespace
+
 template <int D>
 StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   const double h = settings.numerics.smoothingRatio * settings.numerics.spacing_m;
-  double v2max = 0.0, a2max = 0.0;
-  const Eigen::Index n = s.nFluid;
-#pragma omp parallel for schedule(static) reduction(max : v2max, a2max) if (n >= kMinParallelStreaming)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double v2 = 0.0, a2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      v2 += s.v()[d][i] * s.v()[d][i];
-      a2 += s.dvdt()[d][i] * s.dvdt()[d][i];
-    }
-    v2max = std::max(v2max, v2);
-    a2max = std::max(a2max, a2);
-  }
+  const Largest<D> largest = reduceOver(s.fluid(), Largest<D>{&s});
+  const double v2max = largest.v2, a2max = largest.a2;
   StepLimits lim;
   lim.cfl_s = 0.25 * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
   const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;

@@ -10,6 +10,8 @@
 /// Writes tau (packed by symIndex) of the particle it is given.
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "engine/fields.hpp"
 #include "engine/particle_store.hpp"
 
@@ -17,6 +19,9 @@ namespace sph {
 
 struct NewtonianLaw {
   double viscosity_Pas;  ///< eta
+
+  /// The fields it writes (allocated by the step when a pass uses the law).
+  static std::vector<Field> writes() { return {Field::Stress}; }
 
   /// tau_i from L_i.
   template <int D>

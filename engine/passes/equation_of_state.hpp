@@ -10,9 +10,9 @@ namespace sph {
 
 template <int D>
 void equationOfStatePass(ParticleStore<D>& s, const kernels::Tait& eos) {
-  const Eigen::Index n = s.nFluid;
-#pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
-  for (Eigen::Index i = 0; i < n; ++i) s.p()[i] = eos.pressure(s.rhoPred()[i]);
+  const ParticleRange fluid = s.fluid();
+#pragma omp parallel for schedule(static) if (fluid.size() >= kMinParallelStreaming)
+  for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) s.p()[i] = eos.pressure(s.rhoPred()[i]);
 }
 
 }  // namespace sph

@@ -67,7 +67,7 @@ inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSid
     if constexpr (Terms::energy) {
       // A fluid pair's dissipated work is split between its two particles (the -1/2 below); a
       // wall particle keeps no energy, so a fluid-wall pair's goes to the fluid particle whole.
-      const double share = j < s.nFluid ? 1.0 : 2.0;
+      const double share = s.fluid().contains(j) ? 1.0 : 2.0;
       for (int d = 0; d < D; ++d) t.work[d] = share * v_ij[d] * t.force[d];
     }
   } else {
@@ -76,7 +76,7 @@ inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSid
     t.continuity = s.m()[j] * vx * gf;
   }
   if constexpr (Terms::continuity && Diffusion::enabled) {
-    if (j < s.nFluid) {  // fluid-fluid pairs only
+    if (s.fluid().contains(j)) {  // fluid-fluid pairs only
       double gx = 0.0;
       for (int d = 0; d < D; ++d) gx += gravity_ms2[d] * x_ij[d];
       t.diffusion = diffusion.pairRate(s.rhoPred()[j] - si.rho, gx, r * r, gf) * s.m()[j] / s.rhoPred()[j];

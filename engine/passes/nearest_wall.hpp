@@ -10,10 +10,10 @@ namespace sph {
 /// Call copy(dummy, wall) for every dummy particle and its nearest wall particle.
 template <int D, class Copy>
 void copyFromNearestWall(ParticleStore<D>& s, Copy&& copy) {
-  const Eigen::Index wallBegin = s.wallBegin(), dummyBegin = s.dummyBegin(), nDummy = s.nDummy;
-#pragma omp parallel for schedule(static) if (nDummy >= kMinParallelStreaming)
-  for (Eigen::Index k = 0; k < nDummy; ++k)
-    copy(dummyBegin + k, wallBegin + s.nearestWall[static_cast<std::size_t>(k)]);
+  const ParticleRange walls = s.walls(), dummies = s.dummies();
+#pragma omp parallel for schedule(static) if (dummies.size() >= kMinParallelStreaming)
+  for (Eigen::Index k = 0; k < dummies.size(); ++k)
+    copy(dummies.begin + k, walls.begin + s.nearestWall[static_cast<std::size_t>(k)]);
 }
 
 }  // namespace sph

@@ -40,6 +40,7 @@
 #include "engine/parallel.hpp"
 #include "engine/passes/pair_terms_sum.hpp"
 #include "engine/particle_store.hpp"
+#include "engine/reduction.hpp"
 
 namespace sph {
 
@@ -57,16 +58,11 @@ class ParticleShifting {
   /// must be built on the current positions.
   template <class Neighbours, class Kernel>
   void apply(ParticleStore<D>& s, const Neighbours& cells, const Kernel& kernel, double dt_s) {
-    const Eigen::Index n = s.nFluid;
+    const ParticleRange fluid = s.fluid();  // the scratch arrays are indexed from its start, 0
+    const Eigen::Index n = fluid.size();
     resize(n);
     const double wDx = kernel.W(dx_);
-    double uMax2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : uMax2) if (n >= kMinParallelStreaming)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double u2 = 0.0;
-      for (int d = 0; d < D; ++d) u2 += s.v()[d][i] * s.v()[d][i];
-      uMax2 = std::max(uMax2, u2);
-    }
+    const double uMax2 = reduceOver(s.fluid(), LargestSpeed2{&s}).u2;
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
     if (scale == 0.0) return;
     const bool parallel = n >= kMinParallelNeighbour;
@@ -99,7 +95,7 @@ class ParticleShifting {
       if (divR_[i] >= kSurfaceDivR) continue;
       std::atomic_ref<std::uint8_t>(nearSurface_[i]).store(1, std::memory_order_relaxed);
       cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double) {
-        if (j < n) std::atomic_ref<std::uint8_t>(nearSurface_[j]).store(1, std::memory_order_relaxed);
+        if (fluid.contains(j)) std::atomic_ref<std::uint8_t>(nearSurface_[j]).store(1, std::memory_order_relaxed);
       });
     }
 
@@ -118,7 +114,7 @@ class ParticleShifting {
           if (divR_[i] < kSurfaceDivR)
             for (int d = 0; d < D; ++d) inward[d] = kernel.W(0.0) * gradC_[d][i];
           cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-            if (j >= n || divR_[j] >= kSurfaceDivR) return;
+            if (!fluid.contains(j) || divR_[j] >= kSurfaceDivR) return;
             const double W = kernel.W(r);
             for (int d = 0; d < D; ++d) inward[d] += W * gradC_[d][j];
           });
@@ -147,6 +143,18 @@ class ParticleShifting {
   }
 
  private:
+  /// The largest |v|^2 of the fluid (U_max^2).
+  struct LargestSpeed2 {
+    const ParticleStore<D>* s;
+    double u2 = 0.0;
+    static constexpr bool kOrderIndependent = true;
+    void add(Eigen::Index i) {
+      double vi2 = 0.0;
+      for (int d = 0; d < D; ++d) vi2 += s->v()[d][i] * s->v()[d][i];
+      u2 = std::max(u2, vi2);
+    }
+    void merge(const LargestSpeed2& o) { u2 = std::max(u2, o.u2); }
+  };
   /// One pair's terms of sweep 1: (1 + R (W/W(dx))^4) V_j dW/dr / r, and |x_ij|^2 V_j dW/dr / r.
   struct PairTerms {
     double tensileGrad, radialGrad;

@@ -17,10 +17,10 @@ namespace sph {
 /// `neighbours`: the step's NeighbourList or the CellList itself.
 template <int D, class Neighbours, class Kernel>
 void transportStressPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
-  const Eigen::Index n = s.nFluid;
+  const ParticleRange fluid = s.fluid();
   // A_j^ab = rho_j v_j^a dv_j^b, formed inside the pair loop from the stored fields (no array).
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) {
     const double rho_i = s.rhoPred()[i];
     const double vol_i = s.m()[i] / rho_i;
     std::array<double, D> vi, dvi;

@@ -19,9 +19,9 @@ namespace sph {
 template <int D, class Neighbours, class Kernel>
 void transportAccelerationPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                                double backgroundPressure_Pa) {
-  const Eigen::Index n = s.nFluid;
+  const ParticleRange fluid = s.fluid();
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) {
     const double vi = s.m()[i] / s.rhoPred()[i];
     const double vi2 = vi * vi;
     std::array<double, D> sum{};

@@ -34,9 +34,9 @@ WallGradientSums<D> wallGradientSums(const ParticleStore<D>& s, const CellList<D
   std::array<double, D> vWall;
   for (int a = 0; a < D; ++a) vWall[a] = wallVelocity[a][w];
   WallGradientSums<D> out;
-  const Eigen::Index nFluid = s.nFluid;
+  const ParticleRange fluid = s.fluid();
   cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-    if (f >= nFluid) return;
+    if (!fluid.contains(f)) return;
     const double g = kernel.gradFactor(r) * s.m()[f] / s.rhoPred()[f];
     for (int a = 0; a < D; ++a) {
       out.c(a) += x_wf[a] * g;

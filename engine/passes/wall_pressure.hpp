@@ -21,12 +21,12 @@ namespace sph {
 template <int D, class Kernel>
 void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
                       const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
-  const Eigen::Index begin = s.wallBegin(), end = s.wallEnd(), nFluid = s.nFluid;
-#pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
-  for (Eigen::Index w = begin; w < end; ++w) {
+  const ParticleRange fluid = s.fluid(), walls = s.walls();
+#pragma omp parallel for schedule(static) if (walls.size() >= kMinParallelNeighbour)
+  for (Eigen::Index w = walls.begin; w < walls.end; ++w) {
     double sumPW = 0.0, sumW = 0.0, hydro = 0.0;
     cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-      if (f >= nFluid) return;  // only fluid carries information to the wall
+      if (!fluid.contains(f)) return;  // only fluid carries information to the wall
       const double W = kernel.W(r);
       sumPW += s.p()[f] * W;
       sumW += W;

@@ -47,12 +47,12 @@ class WallSlip {
   void apply(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
     using Vec = Eigen::Matrix<double, D, 1>;
     if (normals_.size() != static_cast<std::size_t>(s.nWall)) computeNormals(s);
-    const Eigen::Index begin = s.wallBegin(), end = s.wallEnd();
-#pragma omp parallel for schedule(static) if (end - begin >= kMinParallelNeighbour)
-    for (Eigen::Index w = begin; w < end; ++w) {
+    const ParticleRange walls = s.walls();
+#pragma omp parallel for schedule(static) if (walls.size() >= kMinParallelNeighbour)
+    for (Eigen::Index w = walls.begin; w < walls.end; ++w) {
       const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.v());
       Vec slip = Vec::Zero();
-      const Vec& n = normals_[static_cast<std::size_t>(w - begin)];
+      const Vec& n = normals_[static_cast<std::size_t>(w - walls.begin)];
       if (sums.trusted()) {
         const Vec LinvN = sums.L.inverse() * n;
         const Vec A = sums.k * LinvN;

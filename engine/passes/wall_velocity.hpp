@@ -15,14 +15,14 @@ namespace sph {
 
 template <int D, class Kernel>
 void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
-  const Eigen::Index nFluid = s.nFluid, n = s.size();
-  for (int d = 0; d < D; ++d) s.vNoSlip()[d].head(nFluid) = s.vPred()[d].head(nFluid);
-#pragma omp parallel for schedule(static) if (n - nFluid >= kMinParallelNeighbour)
-  for (Eigen::Index b = nFluid; b < n; ++b) {
+  const ParticleRange fluid = s.fluid(), boundary = s.boundary();
+  for (int d = 0; d < D; ++d) s.vNoSlip()[d].segment(fluid.begin, fluid.size()) = s.vPred()[d].segment(fluid.begin, fluid.size());
+#pragma omp parallel for schedule(static) if (boundary.size() >= kMinParallelNeighbour)
+  for (Eigen::Index b = boundary.begin; b < boundary.end; ++b) {
     std::array<double, D> sumVW{};
     double sumW = 0.0;
     cells.forEachNeighbor(s, b, [&](Eigen::Index f, const std::array<double, D>&, double r) {
-      if (f >= nFluid) return;
+      if (!fluid.contains(f)) return;
       const double W = kernel.W(r);
       for (int d = 0; d < D; ++d) sumVW[d] += s.vPred()[d][f] * W;
       sumW += W;

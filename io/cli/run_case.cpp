@@ -70,7 +70,7 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
              st.time.end_s, static_cast<long>(std::ceil(st.time.end_s / dt)));
   std::string passes, fields;
   for (const StepPass& p : sim.step()) passes += (passes.empty() ? "" : ", ") + p.label();
-  for (const auto& f : sim.scheme().fields()) fields += (fields.empty() ? "" : ", ") + f;
+  for (const auto& f : sim.store().fieldNames()) fields += (fields.empty() ? "" : ", ") + f;
   fmt::print(out, "  passes: {}\n  fields: {}\n", passes, fields);
   fmt::print(out, "  memory: {} bytes/particle, {:.1f} MiB in all\n", bytesPerParticle(sim),
              bytesPerParticle(sim) * static_cast<double>(s.size()) / (1 << 20));

@@ -169,7 +169,8 @@ TEST(Scheme, TransportVelocityPassesAndFieldsOnlyWhenOn) {
   Settings st = scenes::dropImpact(1e-3);
   const Scheme off = resolveScheme(st, true);
   ASSERT_FALSE(off.transportVelocity);
-  for (const auto& f : off.fields()) EXPECT_EQ(f.find("transport"), std::string::npos) << f;
+  for (const auto& f : Simulation<2>(st, buildScene<2>(st), off).store().fieldNames())
+    EXPECT_EQ(f.find("transport"), std::string::npos) << f;
   for (const auto& p : passLabels(st, off)) EXPECT_EQ(p.find("transport"), std::string::npos) << p;
   const Simulation<2> plain(st, buildScene<2>(st));
   EXPECT_FALSE(plain.store().isActive(Field::TransportAcceleration));

@@ -1,0 +1,40 @@
+#pragma once
+/// @file reduction.hpp
+/// @brief reduceOver: every reduction over a range of particles (the time step's v_max and a_max,
+/// shifting's U_max, the diagnostics) goes through this one helper, so that a distributed run can
+/// make them global across domains in one place (each rank's accumulator merged, then shared).
+///
+/// An accumulator is a value with add(i) (take particle i), merge(other) (take another part's
+/// result) and `static constexpr bool kOrderIndependent`. An order-independent one (maxima,
+/// minima, counts) is filled in parallel, each thread its own copy, merged in thread order; the
+/// others (floating-point sums) in index order on one thread, so their result does not depend on
+/// the number of threads.
+#include <omp.h>
+
+#include <vector>
+
+#include "engine/parallel.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+template <class Acc>
+Acc reduceOver(ParticleRange range, Acc acc) {
+  if constexpr (Acc::kOrderIndependent) {
+    if (range.size() >= kMinParallelStreaming) {
+      std::vector<Acc> parts(static_cast<std::size_t>(omp_get_max_threads()), acc);
+#pragma omp parallel
+      {
+        Acc& mine = parts[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+        for (Eigen::Index i = range.begin; i < range.end; ++i) mine.add(i);
+      }
+      for (const Acc& part : parts) acc.merge(part);
+      return acc;
+    }
+  }
+  for (Eigen::Index i = range.begin; i < range.end; ++i) acc.add(i);
+  return acc;
+}
+
+}  // namespace sph
