@@ -139,6 +139,9 @@ for dim, limit in (("2D", 400), ("3D", 600)):
     if dim in mem:
         floors.append((f"memory per particle, {dim} (~1e6 particles: marginal RSS; peak RSS / N)", f"<= {limit} B",
                        f"{mem[dim]} B; {peak.get(dim, '?')} B", max(mem[dim], peak.get(dim, 0)) <= limit))
+# The hand-written notes (bench/results/performance_notes.md) go above the generated tables.
+w(open(root / "bench" / "results" / "performance_notes.md").read().rstrip())
+w("")
 w("## Floors")
 w("")
 if ctx["load_avg"][0] > 1.5:  # above ~1 right after a benchmark of this script's own (2 threads) is normal

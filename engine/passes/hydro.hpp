@@ -132,8 +132,8 @@ void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& 
                const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2,
                const Diffusion& diffusion = {}) {
   // One contiguous block of particles per thread (its writes in its own cache lines), split by
-  // pair count (NeighbourList::threadRange). Dynamic(64) measured within 5%
-  // (bench/results/performance.md; slightly ahead on the oversubscribed shared machine).
+  // pair count (NeighbourList::threadRange); a dynamic schedule was no faster
+  // (bench/results/performance.md, "Measurements behind engine/passes").
 #pragma omp parallel
   {
     const auto [begin, end] = sweepRange(neighbours, s, omp_get_thread_num(), omp_get_num_threads());

@@ -11,7 +11,7 @@
 /// pass does not use should not be a field of its Terms.
 /// Sums: a value with add(terms, x_ij). It lives here, not behind a lambda's reference capture:
 /// accumulators reached through a capture stay in memory, and GCC then vectorises neither loop's
-/// products (measured: the shifting sweep 20% slower that way).
+/// products (bench/results/performance.md, "Measurements behind engine/passes").
 #include <Eigen/Core>
 
 #include <array>
@@ -24,7 +24,8 @@
 namespace sph {
 
 /// termsOf(j, x_ij, r) -> Terms for each neighbour j of particle i; sums.add(terms, x_ij) in pair order.
-/// Always inlined: called out of line (GCC's choice for the 3D gradient), the sweep lost 8%.
+/// Always inlined: GCC calls it out of line for the 3D gradient otherwise, which is slower
+/// (bench/results/performance.md, "Measurements behind engine/passes").
 template <int D, class Sums, class Neighbours, class TermsOf>
 [[gnu::always_inline]] inline Sums sumPairTerms(const ParticleStore<D>& s, const Neighbours& neighbours,
                                                 Eigen::Index i, const TermsOf& termsOf, Sums sums = {}) {
