@@ -22,6 +22,7 @@ gtest_discover_tests(test_neighbour_list_scalar DISCOVERY_TIMEOUT 60 TEST_SUFFIX
 
 # The writer test reads frames back through VTK itself.
 target_link_libraries(test_vtu_writer PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
+target_link_libraries(test_field_table PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 add_subdirectory(validation)
 
