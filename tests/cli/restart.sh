@@ -61,11 +61,12 @@ done
   || fail "B: expected the uninterrupted frames plus the one at the stop"
 
 # 2. Signals. Wait until the run is past its first frame, then signal it. These runs go on to
-# time.end = 0.05 (~2800 steps, a few tenths of a second): with 0.01 the rest of the run after the
-# first frame took less than the 20 ms poll, and the run could finish before the signal came.
-signal_args=("${case_args[@]}" --set time.end=0.05)
+# time.end = 0.2 (~11000 steps, a few seconds): with 0.01 the rest of the run after the first
+# frame took less than the 20 ms poll, and with 0.05 (under a second) a loaded machine still let
+# the run finish before the signal came (1 run in 6 with other builds on both cores).
+signal_args=("${case_args[@]}" --set time.end=0.2)
 "$sph" run "${signal_args[@]}" --out "$out/A50" --checkpoint-every 100000 > "$out/A50.log" 2>&1 \
-  || { cat "$out/A50.log"; fail "uninterrupted run to 0.05"; }
+  || { cat "$out/A50.log"; fail "uninterrupted run to 0.2"; }
 signal_run() {  # $1 = signal, $2 = folder
   "$sph" run "${signal_args[@]}" --out "$2" > "$2.log" 2>&1 &
   local pid=$! i
