@@ -10,10 +10,12 @@ usage: /usr/bin/python3 bench/skip_report.py RESULTS.json > bench/results/skip.m
 import json
 import sys
 
-# The step table's passes as bm_step.cpp names their counters (s_<pass>); a scheme without a pass has no counter.
-PASSES = ["s_particle_shifting", "s_kick_drift", "s_cell_list", "s_neighbour_list", "s_equation_of_state",
-          "s_wall_pressure", "s_wall_slip", "s_velocity_gradient", "s_wall_stress", "s_wall_velocity", "s_hydro",
-          "s_kick"]
+
+def passes(b):
+    """The step table's passes of one benchmark, in step order: bm_step.cpp gives each a counter s_<name>."""
+    return [k for k in b if k.startswith("s_")]
+
+
 # variant -> (what is off, the passes that disappear with it; None = a term inside a pass)
 VARIANTS = {
     "BM_Step_Drop_NoEnergy": ("energy term (physics.energy = false), inside the hydro sweep", None),
@@ -46,7 +48,7 @@ def main():
     for t in threads_list:
         full = rows[("BM_Step_Drop", t)]
         full_ms = full["real_time"]
-        pass_sum = sum(full.get(p, 0.0) for p in PASSES) * 1e3
+        pass_sum = sum(full[p] for p in passes(full)) * 1e3
         print(f"## {t} thread{'s' if t > 1 else ''}\n")
         print(f"Full scheme: **{full_ms:.3f} ms/step**, {full['items_per_second'] / 1e6:.2f} M particle-steps/s; "
               f"sum of its pass times {pass_sum:.3f} ms.\n")
@@ -63,13 +65,13 @@ def main():
                 cost_s, share = f"{cost:.3f}", f"{100 * saved / cost:.0f}%" if cost > 0 else "-"
             else:
                 cost_s, share = "(terms inside other passes)", "-"
-            psum = sum(b.get(p, 0.0) for p in PASSES) * 1e3
+            psum = sum(b[p] for p in passes(b)) * 1e3
             speed = b["items_per_second"] / full["items_per_second"]
             print(f"| {what} | {ms:.3f} | {saved:+.3f} | {cost_s} | {share} | {psum:.3f} | "
                   f"{b['items_per_second'] / 1e6:.2f} | {speed:.2f}x |")
         print()
         print("Per-pass times of the full scheme (ms/step): " +
-              ", ".join(f"{p[2:]} {full[p] * 1e3:.3f}" for p in PASSES if p in full) + "\n")
+              ", ".join(f"{p[2:]} {full[p] * 1e3:.3f}" for p in passes(full)) + "\n")
 
 
 if __name__ == "__main__":
