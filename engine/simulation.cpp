@@ -94,8 +94,8 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
     std::string detail = "";
     std::vector<Field> writes = {};  ///< the optional fields it writes: allocated when it runs
   };
-  // The step, in the order it runs. One line a pass: its name, when the scheme runs it, whether it
-  // is part of the force evaluation, and what it does.
+  // The step, in the order it runs. One entry a pass: its name, when the scheme runs it, whether it
+  // is part of the force evaluation, what it does, and the optional fields it writes.
   Declared table[] = {
       // Before the drift: the cell list (or, with stress, the step's neighbour list) is still the one
       // built on these positions, and a checkpoint between steps holds the unshifted state.
@@ -104,19 +104,8 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
          if (scheme_.stress) shifting_->apply(store_, neighbours_, kernel, dt);
          else shifting_->apply(store_, *cells_, kernel, dt);
        }},
-      // Adami et al.: v~_{n+1/2} = v_{n+1/2} + dt/2 a~_n; the particles drift with v~.
-      {"transport_shift", sc.transportVelocity, false,
-       [this](double dt) {
-         const Eigen::Index n = store_.nFluid;
-         const double half = 0.5 * dt;
-         for (int d = 0; d < D; ++d) {
-           double* dv = store_.vShift()[d].data();
-           const double* a = store_.aTransport()[d].data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
-           for (Eigen::Index i = 0; i < n; ++i) dv[i] = half * a[i];
-         }
-       },
-       "", {Field::TransportShift}},
+      {"transport_shift", sc.transportVelocity, false, [this](double dt) { transportShiftPass(store_, dt); }, "",
+       {Field::TransportShift}},
       {"kick_drift", true, false,
        [this](double dt) {
          integrator_.kickDrift(store_, dt);

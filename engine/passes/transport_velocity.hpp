@@ -11,9 +11,24 @@
 /// the Taylor-Green vortex's stagnation points stretch the lattice as exp(2 pi t) until it breaks up.
 /// Wall and dummy particles take part as neighbours (pushing fluid off the wall evenly).
 /// Reads x, m, rhoPred; writes aTransport (fluid range).
+/// transportShiftPass, before the drift: the shift of this step's drift, v~ - v = dt/2 a~_n.
+/// Reads aTransport; writes vShift (fluid range).
+#include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
+
+template <int D>
+void transportShiftPass(ParticleStore<D>& s, double dt_s) {
+  const ParticleRange fluid = s.fluid();
+  const double half = 0.5 * dt_s;
+  for (int d = 0; d < D; ++d) {
+    double* dv = s.vShift()[d].data();
+    const double* a = s.aTransport()[d].data();
+#pragma omp parallel for schedule(static) if (fluid.size() >= kMinParallelStreaming)
+    for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) dv[i] = half * a[i];
+  }
+}
 
 /// `neighbours`: the step's NeighbourList or the CellList itself.
 template <int D, class Neighbours, class Kernel>
