@@ -171,12 +171,26 @@ std::vector<Eigen::Index> particlesInsideWalls(const ParticleStore<D>& s, const 
   return out;
 }
 
+namespace {
+
+/// The smallest distance from a fluid particle to any neighbour.
+template <int D>
+struct ClosestPair {
+  const ParticleStore<D>* s;
+  const CellList<D>* cells;
+  double r = std::numeric_limits<double>::infinity();
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index i) {
+    cells->forEachNeighbor(*s, i, [&](Eigen::Index, const std::array<double, D>&, double rij) { r = std::min(r, rij); });
+  }
+  void merge(const ClosestPair& o) { r = std::min(r, o.r); }
+};
+
+}  // namespace
+
 template <int D>
 double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells) {
-  double best = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < s.nFluid; ++i)
-    cells.forEachNeighbor(s, i, [&](Eigen::Index, const std::array<double, D>&, double r) { best = std::min(best, r); });
-  return best;
+  return reduceOver(s.fluid(), ClosestPair<D>{&s, &cells}).r;
 }
 
 template <int D>
