@@ -63,6 +63,10 @@ class Simulation {
   /// forced on with a zero coefficient (tests compare that against the term switched off).
   Simulation(const Settings& settings, ParticleStore<D> store,
              std::optional<Scheme> scheme = std::nullopt);
+  // The step table's passes hold `this`: a copied or moved simulation would run its passes on the
+  // original.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   const ParticleStore<D>& store() const { return store_; }
   const Settings& settings() const { return settings_; }
