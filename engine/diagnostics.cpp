@@ -208,20 +208,16 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
 
   std::vector<Eigen::Index> bad;
   std::string field;
-  auto scan = [&](const Eigen::ArrayXd& a, const char* name) {
-    if (a.size() < n) return;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (!std::isfinite(a[i])) {
-        if (field.empty()) field = name;
-        bad.push_back(i);
-      }
-  };
-  for (int d = 0; d < D; ++d) { scan(s.x()[d], "position"); scan(s.v()[d], "velocity"); }
-  for (int d = 0; d < D; ++d) { scan(s.vPred()[d], "predicted velocity"); scan(s.dvdt()[d], "acceleration"); }
-  scan(s.rho(), "density"); scan(s.rhoPred(), "predicted density"); scan(s.drhodt(), "density rate");
-  scan(s.p(), "pressure");
-  if (s.isActive(Field::Energy)) scan(s.e(), "energy");
-  if (s.isActive(Field::Stress)) for (const auto& a : s.tau()) scan(a, "stress");
+  // Every allocated field of the table (fields.hpp), named as in sph info and the VTU.
+  for (const FieldInfo& f : kFields) {
+    if (!s.isActive(f.field)) continue;
+    for (const Eigen::ArrayXd& a : s.columns(f.field))
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!std::isfinite(a[i])) {
+          if (field.empty()) field = f.name;
+          bad.push_back(i);
+        }
+  }
   if (!bad.empty()) {
     std::sort(bad.begin(), bad.end());
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
