@@ -11,12 +11,28 @@
 /// the number of threads.
 #include <omp.h>
 
+#include <algorithm>
+#include <span>
 #include <vector>
 
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
+
+/// The largest squared norm |a_i|^2 of a vector field over the range (e.g. U_max^2 from the velocity).
+template <int D>
+struct LargestNorm2 {
+  std::span<const Eigen::ArrayXd, D> a;
+  double value = 0.0;
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index i) {
+    double n2 = 0.0;
+    for (int d = 0; d < D; ++d) n2 += a[d][i] * a[d][i];
+    value = std::max(value, n2);
+  }
+  void merge(const LargestNorm2& o) { value = std::max(value, o.value); }
+};
 
 template <class Acc>
 Acc reduceOver(ParticleRange range, Acc acc) {

@@ -24,36 +24,11 @@ std::string StepLimits::describe() const {
   return buf;
 }
 
-namespace {
-
-/// The largest |v|^2 and |a|^2 of the fluid.
-template <int D>
-struct Largest {
-  const ParticleStore<D>* s;
-  double v2 = 0.0, a2 = 0.0;
-  static constexpr bool kOrderIndependent = true;
-  void add(Eigen::Index i) {
-    double vi2 = 0.0, ai2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      vi2 += s->v()[d][i] * s->v()[d][i];
-      ai2 += s->dvdt()[d][i] * s->dvdt()[d][i];
-    }
-    v2 = std::max(v2, vi2);
-    a2 = std::max(a2, ai2);
-  }
-  void merge(const Largest& o) {
-    v2 = std::max(v2, o.v2);
-    a2 = std::max(a2, o.a2);
-  }
-};
-
-}  // namespace
-
 template <int D>
 StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   const double h = settings.numerics.smoothingRatio * settings.numerics.spacing_m;
-  const Largest<D> largest = reduceOver(s.fluid(), Largest<D>{&s});
-  const double v2max = largest.v2, a2max = largest.a2;
+  const double v2max = reduceOver(s.fluid(), LargestNorm2<D>{s.v()}).value;
+  const double a2max = reduceOver(s.fluid(), LargestNorm2<D>{s.dvdt()}).value;
   StepLimits lim;
   lim.cfl_s = 0.25 * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
   const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;

@@ -62,7 +62,7 @@ class ParticleShifting {
     const Eigen::Index n = fluid.size();
     resize(n);
     const double wDx = kernel.W(dx_);
-    const double uMax2 = reduceOver(s.fluid(), LargestSpeed2{&s}).u2;
+    const double uMax2 = reduceOver(fluid, LargestNorm2<D>{s.v()}).value;
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
     if (scale == 0.0) return;
     const bool parallel = n >= kMinParallelNeighbour;
@@ -143,18 +143,6 @@ class ParticleShifting {
   }
 
  private:
-  /// The largest |v|^2 of the fluid (U_max^2).
-  struct LargestSpeed2 {
-    const ParticleStore<D>* s;
-    double u2 = 0.0;
-    static constexpr bool kOrderIndependent = true;
-    void add(Eigen::Index i) {
-      double vi2 = 0.0;
-      for (int d = 0; d < D; ++d) vi2 += s->v()[d][i] * s->v()[d][i];
-      u2 = std::max(u2, vi2);
-    }
-    void merge(const LargestSpeed2& o) { u2 = std::max(u2, o.u2); }
-  };
   /// One pair's terms of sweep 1: (1 + R (W/W(dx))^4) V_j dW/dr / r, and |x_ij|^2 V_j dW/dr / r.
   struct PairTerms {
     double tensileGrad, radialGrad;
