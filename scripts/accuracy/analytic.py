@@ -109,6 +109,15 @@ def drop_width():
     return np.array(T), np.array(W)
 
 
+def drop_width_3d():
+    """(T, W/D, H/D) of the axisymmetric (sphere) VOF reference, finest grid level."""
+    rows = read_table("drop_diameter_axisym_newtonian_vof.csv")
+    T = np.array([float(r["T"]) for r in rows])
+    W = np.array([float(r["W_over_D_finest"]) for r in rows])
+    H = np.array([float(r["H_over_D_finest"]) for r in rows])
+    return T, W, H
+
+
 def drop_width_levels():
     """(T, W/D at D/64, W/D at D/128) of the VOF reference where both grid levels are given: its own
     change over its last halving of the grid, to set beside the SPH's."""

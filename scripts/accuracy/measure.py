@@ -200,6 +200,30 @@ def drop_impact(run_dir):
     }
 
 
+# The 3D drop is compared from T = 1.5: the VOF drop touches the wall at T = 1.34 and the SPH
+# height is the drop's extent (not its top above the wall) before contact.
+DROP_3D_FROM_T = 1.5
+
+
+def drop_impact_3d(run_dir):
+    """W/D and H/D of the sphere drop against the axisymmetric VOF reference over T in [1.5, 6]."""
+    ts = timeseries(run_dir)
+    T, W, H = ts["T"], ts["width_over_length"], ts["height"] / run_case(run_dir)["case"]["reference_length"]
+    Tr, Wr, Hr = analytic.drop_width_3d()
+    sel = (Tr >= DROP_3D_FROM_T - 1e-9) & (Tr <= min(6.0, T[-1]) + 1e-9)
+    rel_w = (np.interp(Tr[sel], T, W) - Wr[sel]) / Wr[sel]
+    rel_h = (np.interp(Tr[sel], T, H) - Hr[sel]) / Hr[sel]
+    out = {"width_rms": float(math.sqrt(np.mean(rel_w**2))),
+           "height_rms": float(math.sqrt(np.mean(rel_h**2))),
+           "T_end": float(T[-1]),
+           "min_pair_over_dx": float(np.min(ts["min_pair_distance_over_dx"]))}
+    for t in (2.0, 3.0, 4.0, 6.0):
+        if t <= T[-1] + 1e-9:
+            out[f"W_T{t:g}"] = float(np.interp(t, T, W))
+            out[f"H_T{t:g}"] = float(np.interp(t, T, H))
+    return out
+
+
 GRAVITY_CURRENT_TIMES_S = (0.5, 1.0, 1.5, 2.0)  # aspect ratio h(0)/x_N 0.20 .. 0.12 (the case file)
 
 
@@ -336,6 +360,7 @@ CASES = {
     "elliptical_drop": elliptical_drop,
     "dam_break": dam_break,
     "drop_impact": drop_impact,
+    "drop_impact_3d": drop_impact_3d,
     "gravity_current": gravity_current,
 }
 
