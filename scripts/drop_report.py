@@ -4,7 +4,8 @@
 usage: /usr/bin/python3 scripts/drop_report.py RUN_DIR [RUN_DIR ...] [--png FILE] [--label L ...]
 
 Prints a Markdown table of W/D at T = 1, 1.5, 2, 3, 4, 5, 6 for each run beside the reference
-(finest column of cases/reference/drop_width_2d_newtonian_vof.csv), the relative error at each T,
+(finest column of cases/reference/drop_width_2d_newtonian_vof.csv; for a 3D run, case.dimension
+= 3 in the first run's case.toml, of drop_diameter_axisym_newtonian_vof.csv), the relative error at each T,
 and the RMS relative error over T in [1, 6] (on the reference's 0.05 grid, run interpolated).
 With --png, also plots W/D against T for every run and the reference. Without --label, each
 run is labelled with its spacing from its case.toml (the folder name if there is none).
@@ -17,13 +18,16 @@ import sys
 import tomllib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REFERENCE = os.path.join(HERE, "..", "cases", "reference", "drop_width_2d_newtonian_vof.csv")
+REFERENCES = {  # case.dimension: (reference file, plot title)
+    2: ("drop_width_2d_newtonian_vof.csv", "2D viscous drop on a wall (Re = 5, Fr = 2.26)"),
+    3: ("drop_diameter_axisym_newtonian_vof.csv", "3D (sphere) viscous drop on a wall (Re = 5, Fr = 2.26)"),
+}
 TABLE_T = [1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0]
 
 
-def read_reference():
+def read_reference(path):
     T, W = [], []
-    with open(REFERENCE) as f:
+    with open(path) as f:
         rows = [line for line in f if not line.startswith("#")]
     for row in csv.DictReader(rows):
         w = float(row["W_over_D_finest"])
@@ -44,6 +48,14 @@ def read_run(run_dir):
     if not T:
         sys.exit(f"drop_report: {path} has no rows")
     return T, W
+
+
+def dimension(run_dir):
+    try:
+        with open(os.path.join(run_dir, "case.toml"), "rb") as f:
+            return int(tomllib.load(f)["case"]["dimension"])
+    except (OSError, KeyError, ValueError, tomllib.TOMLDecodeError):
+        return 2
 
 
 def default_label(run_dir):
@@ -89,7 +101,11 @@ def main():
     labels = args.label if args.label else [default_label(r) for r in args.runs]
     if len(labels) != len(args.runs):
         sys.exit(f"drop_report: {len(args.runs)} runs but {len(labels)} labels")
-    ref = read_reference()
+    dim = dimension(args.runs[0])
+    if dim not in REFERENCES:
+        sys.exit(f"drop_report: {args.runs[0]}: case.dimension = {dim}, no reference for it")
+    reference_file, plot_title = REFERENCES[dim]
+    ref = read_reference(os.path.join(HERE, "..", "cases", "reference", reference_file))
     runs = [read_run(r) for r in args.runs]
 
     head = "| T | reference W/D |" + "".join(f" {l} W/D | error |" for l in labels)
@@ -116,7 +132,7 @@ def main():
         ax.set_xlim(0, max(6.0, max(r[0][-1] for r in runs)))
         ax.set_xlabel("T = t V / D")
         ax.set_ylabel("W / D")
-        ax.set_title("2D viscous drop on a wall (Re = 5, Fr = 2.26)")
+        ax.set_title(plot_title)
         ax.grid(alpha=0.3)
         ax.legend(loc="lower right", fontsize=8)
         fig.tight_layout()

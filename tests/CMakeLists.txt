@@ -38,13 +38,36 @@ add_test(NAME paraview_small_run
                  --set time.end=0.06 --out ${SPH_PARAVIEW_RUN} --force --quiet)
 set_tests_properties(paraview_small_run PROPERTIES FIXTURES_SETUP paraview_run LABELS paraview
                      ENVIRONMENT OMP_WAIT_POLICY=passive TIMEOUT 120)
-foreach(mode IN ITEMS frame blank refuse)
+foreach(mode IN ITEMS frame contours blank refuse)
   add_test(NAME paraview_render_${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/render.sh ${mode} ${PROJECT_SOURCE_DIR}
                    ${SPH_PARAVIEW_RUN} ${CMAKE_CURRENT_BINARY_DIR}/paraview/${mode})
   set_tests_properties(paraview_render_${mode} PROPERTIES FIXTURES_REQUIRED paraview_run LABELS paraview
                        TIMEOUT 180)
 endforeach()
+# The same for a coarse 3D drop (dx = 2 mm, D/10, 515 fluid particles) to T = 3: the perspective
+# view and the midplane contour plots through scripts/figures.
+set(SPH_PARAVIEW_RUN_3D ${CMAKE_CURRENT_BINARY_DIR}/paraview/run_3d)
+add_test(NAME paraview_small_run_3d
+         COMMAND sph run ${PROJECT_SOURCE_DIR}/cases/drop_impact_3d.toml --set numerics.spacing=2e-3
+                 --set time.end=0.06 --out ${SPH_PARAVIEW_RUN_3D} --force --quiet)
+set_tests_properties(paraview_small_run_3d PROPERTIES FIXTURES_SETUP paraview_run_3d LABELS paraview
+                     ENVIRONMENT OMP_WAIT_POLICY=passive TIMEOUT 120)
+foreach(mode IN ITEMS frame3d blank3d)
+  add_test(NAME paraview_render_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/render.sh ${mode} ${PROJECT_SOURCE_DIR}
+                   ${SPH_PARAVIEW_RUN_3D} ${CMAKE_CURRENT_BINARY_DIR}/paraview/${mode})
+  set_tests_properties(paraview_render_${mode} PROPERTIES FIXTURES_REQUIRED paraview_run_3d LABELS paraview
+                       TIMEOUT 300)
+endforeach()
+# The contour figures interpolate with VTK's SPH kernels: they must be the engine's (W(r), support).
+add_executable(kernel_table paraview/kernel_table.cpp)
+target_link_libraries(kernel_table PRIVATE sph_kernels)
+add_test(NAME paraview_kernel_match
+         COMMAND sh -c "\"$1\" > \"$2\" && bash \"$3/scripts/pvbatch\" \"$3/tests/paraview/kernel_match.py\" \"$2\""
+                 kernel_match $<TARGET_FILE:kernel_table> ${CMAKE_CURRENT_BINARY_DIR}/kernel_table.txt
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraview_kernel_match PROPERTIES LABELS paraview TIMEOUT 120)
 # Checkpoint/restart and signals through the command line (tests/cli/restart.sh).
 add_executable(compare_checkpoints cli/compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE sph_io)

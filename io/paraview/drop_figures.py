@@ -276,7 +276,7 @@ def build_views(args):
     columns = max(1, min(args.columns, len(panels)))
     views = {}
     if PERSPECTIVE in figures:
-        views[PERSPECTIVE] = build_perspective(args, run, panels, columns)
+        views[PERSPECTIVE] = build_perspective(args, run, panels)
     planar = [f for f in figures if f in FIGURES]
     if contours and planar:
         cell_m = min(args.cell * run.spacing, run.l_ref / 80.0)
@@ -472,7 +472,7 @@ def grid_cells(layout, rows, columns):
     return [c for r in split(0, rows, True) for c in split(r, columns, False)]
 
 
-def build_perspective(args, run, panels, columns):
+def build_perspective(args, run, panels):
     """A 3D run's drop in perspective, one view a panel in a layout: the fluid as Point Gaussian
     spheres coloured by speed, the wall as a grey plane at the wall particles' surface."""
     fluid = []
@@ -493,20 +493,24 @@ def build_perspective(args, run, panels, columns):
                   wb[5] + 0.4 * max(b[5] - wb[5] for b in boxes)]
     else:
         extent, centre = run.l_ref, [0.0, 0.0, wb[5]]
-    # Seen from 30 degrees above the wall, 30 degrees round from -y; the largest drop fills 60%.
+    # Seen from 30 degrees above the wall, 30 degrees round from -y; the largest drop fills 80%.
     azimuth, elevation = math.radians(30.0), math.radians(30.0)
     view_angle_deg = 30.0
-    distance = (0.5 * extent / 0.6) / math.tan(math.radians(0.5 * view_angle_deg)) + 0.5 * extent
+    distance = (0.5 * extent / 0.8) / math.tan(math.radians(0.5 * view_angle_deg)) + 0.5 * extent
     direction = [math.cos(elevation) * math.sin(azimuth), -math.cos(elevation) * math.cos(azimuth),
                  math.sin(elevation)]
-    position = [c + distance * d for c, d in zip(centre, direction)]
 
-    rows = math.ceil((len(panels) + 1) / columns)  # one cell more for the title and the scalar bar
+    columns = max(1, min(args.columns, len(panels) + 1))  # one cell more for the title and the scalar bar
+    rows = math.ceil((len(panels) + 1) / columns)
     width_px = args.width
     height_px = args.height or rows * int(round(0.75 * width_px / columns))
     cell_px = [width_px // columns, height_px // rows]
+    aspect = cell_px[0] / cell_px[1]
+    if aspect < 4.0 / 3.0:
+        distance *= (4.0 / 3.0) / aspect  # the view angle is vertical: keep the drop's width in view
+    position = [c + distance * d for c, d in zip(centre, direction)]
     lut = GetColorTransferFunction("speed")
-    lut.ApplyPreset("Turbo", True)
+    lut.ApplyPreset("Viridis (matplotlib)", True)  # Turbo's slow end is near black on the spheres
 
     def new_view():
         v = CreateView("RenderView")
@@ -557,7 +561,11 @@ def build_perspective(args, run, panels, columns):
     h.Justification = "Center"
 
     layout = CreateLayout(PERSPECTIVE)
-    for cell, v in zip(grid_cells(layout, rows, columns), views + [legend]):
+    cells = grid_cells(layout, rows, columns)
+    views.append(legend)
+    while len(views) < len(cells):
+        views.append(new_view())  # a blank cell, not the layout's grey placeholder
+    for cell, v in zip(cells, views):
         layout.AssignView(cell, v)
     return layout, (width_px, height_px)
 
