@@ -493,10 +493,10 @@ def build_perspective(args, run, panels):
                   wb[5] + 0.4 * max(b[5] - wb[5] for b in boxes)]
     else:
         extent, centre = run.l_ref, [0.0, 0.0, wb[5]]
-    # Seen from 30 degrees above the wall, 30 degrees round from -y; the largest drop fills 80%.
+    # Seen from 30 degrees above the wall, 30 degrees round from -y; the largest drop fills 65%.
     azimuth, elevation = math.radians(30.0), math.radians(30.0)
     view_angle_deg = 30.0
-    distance = (0.5 * extent / 0.8) / math.tan(math.radians(0.5 * view_angle_deg)) + 0.5 * extent
+    distance = (0.5 * extent / 0.65) / math.tan(math.radians(0.5 * view_angle_deg)) + 0.5 * extent
     direction = [math.cos(elevation) * math.sin(azimuth), -math.cos(elevation) * math.cos(azimuth),
                  math.sin(elevation)]
 

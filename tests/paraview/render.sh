@@ -10,16 +10,17 @@
 #   refuse    no fluid without --allow-empty: drop_figures.py must stop with exit 2 and say why
 # On a 3D run:
 #   frame3d   scripts/figures at T = 1.5 and 3: perspective.png and the midplane contour plots,
-#             each 640x240 with at least 5% coloured pixels
+#             each 640x240 with at least 3% coloured pixels (the 2 mm drop gives 5-9%; the scalar
+#             bar alone, 1.0-1.3%)
 #   blank3d   the same with no fluid drawn: the check must call every PNG blank
 set -uo pipefail
 mode=$1 src=$2 run=$3 out=$4
-size=640x400 times=3
-case "$mode" in *3d) size=640x240 times=1.5,3 ;; esac
+size=640x400 times=3 min_coloured=0.05
+case "$mode" in *3d) size=640x240 times=1.5,3 min_coloured=0.03 ;; esac
 rm -rf "$out"
 options=(--times "$times" --width "${size%x*}" --height "${size#*x}" --out "$out")
 render() { bash "$src/scripts/pvbatch" "$src/io/paraview/drop_figures.py" "$run" "${options[@]}" "$@"; }
-check() { /usr/bin/python3 "$src/tests/paraview/check_png.py" "$1" --size "$size" --min-coloured 0.05; }
+check() { /usr/bin/python3 "$src/tests/paraview/check_png.py" "$1" --size "$size" --min-coloured "$min_coloured"; }
 must_be_blank() {
   local msg
   msg=$(check "$1" 2>&1) && { echo "$msg"; echo "FAIL: an empty render $1 passed the check"; exit 1; }
