@@ -89,6 +89,7 @@ struct PassScene {
   ParticleStore<D> store;
   std::unique_ptr<CellList<D>> cells;
   NeighbourList<D> neighbours;
+  WallActivity<D> wallActivity;  ///< the walls a step visits (after refresh())
   kernels::CubicSpline<D> kernel;
   kernels::Tait eos;
   kernels::MonaghanViscosity av;
@@ -141,9 +142,12 @@ struct PassScene {
   void refresh() {
     const Vec3& g = settings.physics.gravity_ms2;
     equationOfStatePass(store, eos);
-    wallPressurePass(store, *cells, kernel, eos, g, false);
+    wallActivity.reset();
+    wallActivity.update(store, *cells);
+    wallPressurePass(store, *cells, wallActivity, kernel, eos, g, false);
     velocityGradientPass(store, *cells, kernel, NewtonianLaw{settings.physics.viscosity_Pas});
-    wallStressPass(store, *cells, kernel, NewtonianLaw{settings.physics.viscosity_Pas});
+    wallStressPass(store, *cells, wallActivity, kernel, NewtonianLaw{settings.physics.viscosity_Pas});
+    wallActivity.update(store, *cells);  // a step's visits: the active walls only
   }
 
  private:

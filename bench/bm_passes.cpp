@@ -51,12 +51,13 @@ void BM_WallPressure(benchmark::State& state) {
   useThreads(state);
   PassScene<D>& sc = passScene<D>(state.range(0));
   for (auto _ : state) {
-    wallPressurePass(sc.store, *sc.cells, sc.kernel, sc.eos, gravity(sc), false);
+    wallPressurePass(sc.store, *sc.cells, sc.wallActivity, sc.kernel, sc.eos, gravity(sc), false);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * sc.store.nWall);
   state.counters["pairs_per_second"] = perSecond(static_cast<double>(sc.wallPairs), state);
   state.counters["wall_particles"] = static_cast<double>(sc.store.nWall);
+  state.counters["visited_walls"] = static_cast<double>(sc.wallActivity.walls().size());
 }
 
 template <int D, bool kCellScan>

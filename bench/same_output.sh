@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # bench/same_output.sh OLD_SPH NEW_SPH [OUT]: a refactor changes no result. Runs the same set of
 # cases with two sph binaries (drop; drop with shifting + density diffusion + slip + gradient
-# correction; Taylor-Green with transport velocity; dam break; Poiseuille; each on 1 and 2 threads,
-# a few hundred to 3000 steps) and compares timeseries.csv, every frame and the .pvd byte for byte.
-# Prints each file that differs and the count; exit 1 if any differs. ~2 minutes per binary.
+# correction; Taylor-Green with transport velocity; dam break; Poiseuille; the 3D drop started 2 dx
+# above the wall, so that it spreads within the run; each on 1 and 2 threads, a few hundred to 3000
+# steps) and compares timeseries.csv, every frame and the .pvd byte for byte.
+# Prints each file that differs and the count; exit 1 if any differs. ~3 minutes per binary.
 set -euo pipefail
 old=$(realpath "$1"); new=$(realpath "$2"); out=${3:-$(mktemp -d)}
 cd "$(dirname "$0")/.."
@@ -20,6 +21,8 @@ run_set() {  # binary folder
     "$bin" run cases/taylor_green.toml --threads $t --quiet --force --max-steps 300 --out "$dir/taylor_green_t$t" > /dev/null
     "$bin" run cases/dam_break.toml --threads $t --quiet --force --max-steps 500 --out "$dir/dam_break_t$t" > /dev/null
     "$bin" run cases/poiseuille.toml --threads $t --quiet --force --max-steps 500 --out "$dir/poiseuille_t$t" > /dev/null
+    "$bin" run cases/drop_impact_3d.toml --threads $t --quiet --force --set time.end=0.004 --set output.interval=0.001 \
+      --set 'fluid.0.centre=[0.0,0.0,0.0116]' --out "$dir/drop_3d_t$t" > /dev/null
   done
 }
 run_set "$old" "$out/old"

@@ -84,6 +84,10 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
   const Vec3& g = settings_.physics.gravity_ms2;
   const NewtonianLaw law{settings_.physics.viscosity_Pas};
   if (sc.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
+  // wall_velocity leaves an unvisited boundary particle's vNoSlip = vPred as it was, which holds
+  // only while nothing changes a boundary particle's vPred between visits: wall_slip does.
+  if (sc.wallSlip && sc.laplacianViscosity)
+    throw std::logic_error("scheme: wall slip and the Laplacian viscosity's wall velocity do not combine");
   if (sc.particleShifting) shifting_.emplace(settings_.numerics.particleShifting, settings_.numerics.spacing_m);
   auto [hydro, hydroTerms] = hydroSweep(kernel);
   struct Declared {
@@ -113,11 +117,15 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
        }},
       {"cell_list", true, true, [this](double) { rebuildCells(); }},
       {"neighbour_list", sc.stress || sc.transportVelocity, true, [this](double) { neighbours_.build(store_, *cells_); }},
+      // On this step's cell list: the wall and dummy particles the wall passes below visit.
+      {"wall_activity", sc.walls, true, [this](double) { wallActivity_.update(store_, *cells_); }},
       {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }},
       {"wall_pressure", sc.walls, true,
-       [this, kernel, g](double) { wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure); }},
+       [this, kernel, g](double) {
+         wallPressurePass(store_, *cells_, wallActivity_, kernel, eos_, g, settings_.physics.clampWallPressure);
+       }},
       // Before the sweeps that read the walls' velocities.
-      {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, kernel); }},
+      {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, wallActivity_, kernel); }},
       sc.gradientCorrection
           ? Declared{"velocity_gradient", sc.stress, true,
                      [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law, std::true_type{}); },
@@ -125,9 +133,9 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
           : Declared{"velocity_gradient", sc.stress, true,
                      [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law); }, "",
                      law.writes()},
-      {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, kernel, law); },
+      {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, wallActivity_, kernel, law); },
        "", law.writes()},
-      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, kernel); },
+      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, wallActivity_, kernel); },
        "", {Field::NoSlipVelocity}},
       {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
       // Reads this drift's shift: before the new a~.
@@ -289,6 +297,7 @@ void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
   time_s_ = time_s;
   steps_ = steps;
   cells_->build(store_);
+  wallActivity_.reset();  // the saved boundary values are not those the last visits left
   if (scheme_.particleShifting && scheme_.stress) neighbours_.build(store_, *cells_);  // the shifting pass reads it first
 }
 

@@ -23,6 +23,7 @@
 #include "engine/integrator.hpp"
 #include "engine/neighbour_list.hpp"
 #include "engine/passes/particle_shifting.hpp"
+#include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_slip.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/scheme.hpp"
@@ -135,6 +136,8 @@ class Simulation {
   std::optional<ParticleShifting<D>> shifting_;
   /// Navier slip at the walls (boundary.slip_length > 0); empty when off.
   std::optional<WallSlip<D>> wallSlip_;
+  /// The wall and dummy particles the wall passes visit this step (the wall_activity pass).
+  WallActivity<D> wallActivity_;
   std::vector<StepPass> step_;
   std::vector<std::int64_t> dropped_;  ///< ids of the fluid particles the current step dropped
 

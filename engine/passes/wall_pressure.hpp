@@ -6,12 +6,15 @@
 /// over fluid neighbours f; a_w = 0 (fixed walls); p_w = 0 where no fluid is near.
 /// Each dummy then copies the pressure of its nearest wall particle; wall and dummy densities
 /// follow from the inverse EOS so that m/rho and p/rho^2 in the force passes are consistent.
+/// Only the wall particles `visits` lists are computed (wall_activity.hpp: the others hold the
+/// no-fluid value already), and their dummies.
 /// Reads x, p, rhoPred (fluid); writes p, rhoPred (wall and dummy ranges).
 #include <algorithm>
 
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/nearest_wall.hpp"
+#include "engine/passes/wall_activity.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
 #include "kernels/tait.hpp"
@@ -19,11 +22,14 @@
 namespace sph {
 
 template <int D, class Kernel>
-void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
-                      const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
-  const ParticleRange fluid = s.fluid(), walls = s.walls();
-#pragma omp parallel for schedule(static) if (walls.size() >= kMinParallelNeighbour)
-  for (Eigen::Index w = walls.begin; w < walls.end; ++w) {
+void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const WallActivity<D>& visits,
+                      const Kernel& kernel, const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
+  const ParticleRange fluid = s.fluid();
+  const auto walls = visits.walls();
+  const auto nVisits = static_cast<Eigen::Index>(walls.size());
+#pragma omp parallel for schedule(static) if (nVisits >= kMinParallelNeighbour)
+  for (Eigen::Index k = 0; k < nVisits; ++k) {
+    const Eigen::Index w = s.wallBegin() + walls[static_cast<std::size_t>(k)];
     double sumPW = 0.0, sumW = 0.0, hydro = 0.0;
     cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
       if (!fluid.contains(f)) return;  // only fluid carries information to the wall
@@ -39,7 +45,7 @@ void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const Kerne
     s.p()[w] = p_w;
     s.rhoPred()[w] = eos.density(p_w);
   }
-  copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+  copyFromNearestWall(s, visits, [&](Eigen::Index d, Eigen::Index w) {
     s.p()[d] = s.p()[w];
     s.rhoPred()[d] = s.rhoPred()[w];
   });

@@ -23,6 +23,7 @@
 /// fluid, from each wall particle to its own dummies (computed once: walls do not move). Where the
 /// fluid is too sparse to trust the gradient (det L below a tenth of a half-space's, as in
 /// wall_stress.hpp) u_s = 0.
+/// Only the wall particles `visits` lists are computed (wall_activity.hpp), and their dummies.
 /// Reads x, vPred, m, rhoPred (fluid), v (walls: their surface velocity); writes vPred (wall, dummy).
 #include <Eigen/Dense>
 
@@ -33,6 +34,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/nearest_wall.hpp"
+#include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_gradient.hpp"
 #include "engine/particle_store.hpp"
 
@@ -44,15 +46,17 @@ class WallSlip {
   explicit WallSlip(double slipLength_m) : lambda_(slipLength_m) {}
 
   template <class Kernel>
-  void apply(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+  void apply(ParticleStore<D>& s, const CellList<D>& cells, const WallActivity<D>& visits, const Kernel& kernel) {
     using Vec = Eigen::Matrix<double, D, 1>;
     if (normals_.size() != static_cast<std::size_t>(s.nWall)) computeNormals(s);
-    const ParticleRange walls = s.walls();
-#pragma omp parallel for schedule(static) if (walls.size() >= kMinParallelNeighbour)
-    for (Eigen::Index w = walls.begin; w < walls.end; ++w) {
+    const auto walls = visits.walls();
+    const auto nVisits = static_cast<Eigen::Index>(walls.size());
+#pragma omp parallel for schedule(static) if (nVisits >= kMinParallelNeighbour)
+    for (Eigen::Index k = 0; k < nVisits; ++k) {
+      const Eigen::Index w = s.wallBegin() + walls[static_cast<std::size_t>(k)];
       const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.v());
       Vec slip = Vec::Zero();
-      const Vec& n = normals_[static_cast<std::size_t>(w - walls.begin)];
+      const Vec& n = normals_[static_cast<std::size_t>(w - s.wallBegin())];
       if (sums.trusted()) {
         const Vec LinvN = sums.L.inverse() * n;
         const Vec A = sums.k * LinvN;
@@ -63,7 +67,7 @@ class WallSlip {
       }
       for (int a = 0; a < D; ++a) s.vPred()[a][w] = s.v()[a][w] + slip(a);
     }
-    copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+    copyFromNearestWall(s, visits, [&](Eigen::Index d, Eigen::Index w) {
       for (int a = 0; a < D; ++a) s.vPred()[a][d] = s.v()[a][d] + (s.vPred()[a][w] - s.v()[a][w]);
     });
   }

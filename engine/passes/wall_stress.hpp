@@ -12,6 +12,7 @@
 ///   k_w = [ sum_f V_f (v_f - v_w) (x) grad_w W_wf ] L^-1,  L = sum_f V_f (x_f - x_w) (x) grad_w W_wf
 /// over fluid neighbours f, exact for a linear velocity profile. Where L is nearly singular
 /// (a wall particle with few fluid neighbours, e.g. at a contact line) the gradient is taken as 0.
+/// Only the wall particles `visits` lists are computed (wall_activity.hpp), and their dummies.
 /// Reads x, vPred, m, rhoPred (fluid), vPred (wall: its surface velocity); writes tau (wall and
 /// dummy ranges).
 #include <Eigen/Dense>
@@ -19,6 +20,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/nearest_wall.hpp"
+#include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_gradient.hpp"
 #include "engine/laws/newtonian.hpp"
 #include "engine/particle_store.hpp"
@@ -26,16 +28,19 @@
 namespace sph {
 
 template <int D, class Kernel, class Law>
-void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel, const Law& law) {
+void wallStressPass(ParticleStore<D>& s, const CellList<D>& cells, const WallActivity<D>& visits,
+                    const Kernel& kernel, const Law& law) {
   using Mat = Eigen::Matrix<double, D, D>;
-  const ParticleRange walls = s.walls();
-#pragma omp parallel for schedule(static) if (walls.size() >= kMinParallelNeighbour)
-  for (Eigen::Index w = walls.begin; w < walls.end; ++w) {
+  const auto walls = visits.walls();
+  const auto nVisits = static_cast<Eigen::Index>(walls.size());
+#pragma omp parallel for schedule(static) if (nVisits >= kMinParallelNeighbour)
+  for (Eigen::Index k = 0; k < nVisits; ++k) {
+    const Eigen::Index w = s.wallBegin() + walls[static_cast<std::size_t>(k)];
     const WallGradientSums<D> sums = wallGradientSums<D>(s, cells, kernel, w, s.vPred());
     // An untrusted gradient is taken as zero: no wall stress there.
     law.apply(s, w, sums.trusted() ? Mat(sums.k * sums.L.inverse()) : Mat(Mat::Zero()));
   }
-  copyFromNearestWall(s, [&](Eigen::Index d, Eigen::Index w) {
+  copyFromNearestWall(s, visits, [&](Eigen::Index d, Eigen::Index w) {
     for (auto& t : s.tau()) t[d] = t[w];
   });
 }

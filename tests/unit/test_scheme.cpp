@@ -53,7 +53,7 @@ TEST(Scheme, ResolvedFromTheCase) {
   EXPECT_TRUE(full.walls && full.stress && full.artificialViscosity && full.gravity && full.energy);
   EXPECT_FALSE(full.laplacianViscosity);
   EXPECT_EQ(passLabels(st, full),
-            (std::vector<std::string>{"kick_drift", "cell_list", "neighbour_list", "equation_of_state", "wall_pressure",
+            (std::vector<std::string>{"kick_drift", "cell_list", "neighbour_list", "wall_activity", "equation_of_state", "wall_pressure",
                                       "velocity_gradient", "wall_stress",
                                       "hydro(continuity+pressure+stress+artificial_viscosity+gravity+energy)", "kick"}));
   st.physics.viscosity_Pas = 0.0;

@@ -48,7 +48,9 @@ TEST(WallPressure, HydrostaticExtrapolationIsExact) {
   const kernels::CubicSpline<2> kernel(1.3e-3);
   CellList<2> cells({-0.01, -0.01}, {0.04, 0.02}, kernel.support());
   cells.build(t.s);
-  wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, -g, 0.0}, false);
+  WallActivity<2> visits;
+  visits.update(t.s, cells);
+  wallPressurePass(t.s, cells, visits, kernel, eos, Vec3{0.0, -g, 0.0}, false);
   int checked = 0;
   for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) {
     if (t.s.x()[0][w] < 0.0 || t.s.x()[0][w] > 0.03) continue;  // beyond the fluid's ends
@@ -73,7 +75,9 @@ TEST(WallPressure, NoFluidNearGivesZeroAndClampStopsSuction) {
   const kernels::CubicSpline<2> kernel(1.3e-3);
   CellList<2> cells({-0.01, -0.01}, {0.04, 0.02}, kernel.support());
   cells.build(t.s);
-  wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, 0.0, 0.0}, false);
+  WallActivity<2> visits;
+  visits.update(t.s, cells);  // the first update visits every wall particle
+  wallPressurePass(t.s, cells, visits, kernel, eos, Vec3{0.0, 0.0, 0.0}, false);
   bool sawSuction = false, sawEmpty = false;
   for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) {
     if (t.s.x()[0][w] < -0.003) {  // more than 2h from every fluid particle
@@ -85,6 +89,8 @@ TEST(WallPressure, NoFluidNearGivesZeroAndClampStopsSuction) {
     }
   }
   EXPECT_TRUE(sawSuction && sawEmpty);
-  wallPressurePass(t.s, cells, kernel, eos, Vec3{0.0, 0.0, 0.0}, true);
+  visits.reset();
+  visits.update(t.s, cells);
+  wallPressurePass(t.s, cells, visits, kernel, eos, Vec3{0.0, 0.0, 0.0}, true);
   for (Eigen::Index w = t.s.wallBegin(); w < t.s.wallEnd(); ++w) EXPECT_GE(t.s.p()[w], 0.0);
 }

@@ -62,7 +62,9 @@ Traction wallTraction(double smoothingRatio) {
   };
   Traction t;
   t.withoutWallStress = traction();
-  wallStressPass(s, cells, kernel, NewtonianLaw{eta});
+  WallActivity<2> visits;
+  visits.update(s, cells);
+  wallStressPass(s, cells, visits, kernel, NewtonianLaw{eta});
   t.withWallStress = traction();
   return t;
 }
