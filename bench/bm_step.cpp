@@ -1,8 +1,11 @@
 // BM_Step: one whole time step, on the drop-impact scene with each term switched off in turn
 // (issue: skip what a scene doesn't need), on the elliptical drop (no walls, no gravity, no
 // viscosity) at the same particle count, and on a 2D dam break of 1e4, 1e5 and 1e6 fluid
-// particles (the same scheme as the drop; bench_scenes.hpp) for the scaling with N. Items = particles advanced; per-pass seconds per step
-// are reported as counters so the table can set "term off" savings against the term's own cost.
+// particles (the same scheme as the drop; bench_scenes.hpp) for the scaling with N, and on the 3D drop
+// (cases/drop_impact_3d.toml). Items = particles advanced (fluid, wall and dummy); the counter
+// fluid_particle_steps_per_second counts the fluid alone, which a large plate does not inflate.
+// Per-pass seconds per step are reported as counters so the table can set "term off" savings
+// against the term's own cost.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -15,6 +18,7 @@
 #include "bench/bench_args.hpp"
 #include "bench/bench_scenes.hpp"
 #include "engine/simulation.hpp"
+#include "io/case_file.hpp"
 #include "tests/support/scenes.hpp"
 
 using namespace sph;
@@ -32,9 +36,10 @@ Settings dropScene() {
 constexpr int kWarmUpSteps = 2;
 
 /// Run steps of the scene `st` on `threads` threads.
+template <int D = 2>
 void runSteps(benchmark::State& state, const Settings& st, int threads) {
   omp_set_num_threads(threads);
-  Simulation<2> sim(st, buildScene<2>(st));
+  Simulation<D> sim(st, buildScene<D>(st));
   const double dt = sim.nextStep();
   // Two untimed steps first: at N = 1e6 a repetition is a single step, and the first steps of a
   // new simulation also pay for first-touching the neighbour list's blocks and the work arrays,
@@ -47,6 +52,8 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   state.SetItemsProcessed(state.iterations() * sim.store().size());
   state.counters["particles"] = static_cast<double>(sim.store().size());
   state.counters["fluid"] = static_cast<double>(sim.store().nFluid);
+  state.counters["fluid_particle_steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * sim.store().nFluid), benchmark::Counter::kIsRate);
   // Seconds per step of each pass the scheme runs, by its name in the step table.
   for (std::size_t k = 0; k < sim.step().size(); ++k)
     state.counters["s_" + sim.step()[k].name] = benchmark::Counter((sim.step()[k].seconds - before[k]) / steps);
@@ -68,6 +75,16 @@ void BM_Step_DamBreak2D(benchmark::State& state) {
 }
 
 void BM_Step_Drop(benchmark::State& s) { runSteps(s, [](Settings&) {}); }
+/// The 3D drop (cases/drop_impact_3d.toml, D/25: 8217 fluid, 4096 wall, 14700 dummy particles)
+/// lowered as the 2D one is, its lowest particles 1.5 dx above the wall.
+void BM_Step_Drop3D(benchmark::State& s) {
+  const io::CaseFile c = io::loadCase(SPH_SOURCE_DIR "/cases/drop_impact_3d.toml");
+  Settings st = c.settings;
+  // A lattice node sits at the centre: the lowest particle is floor(R/dx) dx below it.
+  const double dx = st.numerics.spacing_m;
+  st.fluids.at(0).centre[2] = (std::floor(st.fluids[0].radius_m / dx) + 1.5) * dx;
+  runSteps<3>(s, st, static_cast<int>(s.range(0)));
+}
 void BM_Step_Drop_NoEnergy(benchmark::State& s) {
   runSteps(s, [](Settings& st) { st.physics.computeEnergy = false; });
 }
@@ -121,6 +138,7 @@ void threads(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_Step_Drop)->Apply(threads);
+BENCHMARK(BM_Step_Drop3D)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoEnergy)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoArtificialViscosity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);

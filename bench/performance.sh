@@ -20,11 +20,12 @@ fams='CellListBuild|NeighbourListBuild|NeighbourSum|NeighbourSum_Shuffled|Equati
 # Brute force against the cell list in the same run; O(N^2) at 1e5 costs ~10 s a sweep, so there on 2 threads only.
 ./build/sph_bench "${common[@]}" --benchmark_out=$out/brute.json \
   --benchmark_filter='^BM_NeighbourSum(_BruteForce)?/2d/N:10000/|^BM_NeighbourSum/2d/N:100000/|^BM_NeighbourSum_BruteForce/2d/N:100000/threads:2' > $out/brute.txt
-# Whole steps: the paper's drop (h/dx = 1.3, lowered onto the wall) and the dam break, N = 1e4..1e6.
+# Whole steps: the paper's drop (h/dx = 1.3, lowered onto the wall), the 3D drop (D/25, lowered too)
+# and the dam break, N = 1e4..1e6.
 # Five repetitions here: the speedup and 1e6/1e4 floors are ratios of these medians, and on the
 # shared machine one disturbed repetition of three moves a median by 5-10%.
 ./build/sph_bench "${common[@]}" --benchmark_repetitions=5 --benchmark_out=$out/step.json \
-  --benchmark_filter='^BM_Step_Drop/|^BM_Step_DamBreak2D/' > $out/step.txt
+  --benchmark_filter='^BM_Step_Drop/|^BM_Step_Drop3D/|^BM_Step_DamBreak2D/' > $out/step.txt
 bash bench/run_time.sh 1000 3 > $out/run_time.txt
 bash bench/peers/compare.sh 400 3 > $out/peers.txt
 /usr/bin/python3 bench/performance_report.py $out > bench/results/performance.md

@@ -91,6 +91,7 @@ w("")
 
 # ---------------------------------------------------------------- floors
 drop = {t: get(step, "BM_Step_Drop", None, None, t) for t in (1, 2)}
+drop3d = {t: get(step, "BM_Step_Drop3D", None, None, t) for t in (1, 2)}
 dam = {(n, t): get(step, "BM_Step_DamBreak2D", None, n, t) for n in (10000, 100000, 1000000) for t in (1, 2)}
 ratio_match = re.search(r"ratio sph / PySPH: ([0-9.]+)", peers)
 peer_ratio = float(ratio_match.group(1)) if ratio_match else None
@@ -102,6 +103,10 @@ peak = {m.group(1): int(m.group(2)) for m in re.finditer(r"^(2D|3D) .*; \d+ part
 
 def step_share(b, counter):
     return b[counter] / b["seconds"]
+
+
+def wall_share(b):  # the wall passes and the activity pass that picks their particles
+    return sum(b.get(c, 0.0) for c in ("s_wall_activity", "s_wall_pressure", "s_wall_slip", "s_wall_stress")) / b["seconds"]
 
 
 def tps(b):  # seconds per particle-step
@@ -118,6 +123,9 @@ if drop[2]:
                    ">= 5 M particle-steps/s", f"{est / 1e6:.2f} M", est >= 5e6))
 if peer_ratio:
     floors.append(("sph / PySPH, same drop, 2 threads (bench/peers)", ">= 4x", f"{peer_ratio:.2f}x", peer_ratio >= 4))
+if drop3d[2]:
+    s = wall_share(drop3d[2])
+    floors.append(("wall passes' share of a step (3D drop, 2 threads)", "<= 10%", f"{100 * s:.1f}%", s <= 0.10))
 if drop[2]:
     s = step_share(drop[2], "s_cell_list")
     floors.append(("cell-list build share of a step (drop, 2 threads)", "<= 10%", f"{100 * s:.1f}%", s <= 0.10))
@@ -173,20 +181,22 @@ w("")
 # ---------------------------------------------------------------- whole steps
 w("## Whole steps (BM_Step)")
 w("")
-w("Items = all particles (fluid, wall, dummy) advanced one step. Pass columns: share of the step.")
+w("Items = all particles (fluid, wall, dummy) advanced one step; fluid particle-steps/s counts the fluid")
+w("alone, which a large plate does not inflate. Pass columns: share of the step.")
 w("")
-w("| scene | N (all) | threads | ms/step | CPU ms/step | particle-steps/s | ns per particle-step | cell list | neighbour list | velocity gradient | hydro | wall passes | integrate |")
-w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+w("| scene | N (all) | threads | ms/step | CPU ms/step | particle-steps/s | fluid particle-steps/s | ns per particle-step | cell list | neighbour list | velocity gradient | hydro | wall passes | integrate |")
+w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 rows = [("drop, dx = 0.2 mm, h/dx = 1.3", drop[t], t) for t in (1, 2)]
+rows += [("drop 3D, dx = 0.8 mm (D/25), h/dx = 1.5", drop3d[t], t) for t in (1, 2)]
 rows += [(f"dam break 2D, {n:.0e} fluid", dam[(n, t)], t) for n in (10000, 100000, 1000000) for t in (1, 2)]
 for name, b, t in rows:
     if not b:
         continue
     share = lambda c: f"{100 * b.get(c, 0.0) / b['seconds']:.0f}%"
-    walls = (b.get("s_wall_pressure", 0.0) + b.get("s_wall_stress", 0.0)) / b["seconds"]
+    walls = wall_share(b)
     integrate = (b.get("s_kick_drift", 0.0) + b.get("s_kick", 0.0)) / b["seconds"]
     w(f"| {name} | {b['particles']:.0f} | {t} | {1e3 * b['seconds']:.3g} | {1e3 * b['cpu_seconds']:.3g} | {fmt_rate(b['items_per_second'])} | "
-      f"{1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_neighbour_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
+      f"{fmt_rate(b['fluid_particle_steps_per_second'])} | {1e9 * tps(b):.0f} | {share('s_cell_list')} | {share('s_neighbour_list')} | {share('s_velocity_gradient')} | {share('s_hydro')} | "
       f"{100 * walls:.0f}% | {100 * integrate:.0f}% |")
 w("")
 

@@ -28,6 +28,11 @@ VARIANTS = {
 }
 
 
+def fluid_rate(b):
+    """Fluid particle-steps/s in millions (the BM_Step counter; absent from results before it)."""
+    return f"{b['fluid_particle_steps_per_second'] / 1e6:.2f}" if "fluid_particle_steps_per_second" in b else "-"
+
+
 def main():
     data = json.load(open(sys.argv[1]))
     ctx = data["context"]
@@ -50,25 +55,25 @@ def main():
         full_ms = full["real_time"]
         pass_sum = sum(full[p] for p in passes(full)) * 1e3
         print(f"## {t} thread{'s' if t > 1 else ''}\n")
-        print(f"Full scheme: **{full_ms:.3f} ms/step**, {full['items_per_second'] / 1e6:.2f} M particle-steps/s; "
-              f"sum of its pass times {pass_sum:.3f} ms.\n")
-        print("| switched off | step (ms) | saved (ms) | cost of the removed passes in the full run (ms) | saved / cost | sum of pass times (ms) | M particle-steps/s | vs full |")
-        print("|---|---|---|---|---|---|---|---|")
-        for name, (what, passes) in VARIANTS.items():
+        print(f"Full scheme: **{full_ms:.3f} ms/step**, {full['items_per_second'] / 1e6:.2f} M particle-steps/s "
+              f"({fluid_rate(full)} M fluid); sum of its pass times {pass_sum:.3f} ms.\n")
+        print("| switched off | step (ms) | saved (ms) | cost of the removed passes in the full run (ms) | saved / cost | sum of pass times (ms) | M particle-steps/s | M fluid particle-steps/s | vs full |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for name, (what, removed) in VARIANTS.items():
             b = rows.get((name, t))
             if not b:
                 continue
             ms = b["real_time"]
             saved = full_ms - ms
-            if passes:
-                cost = sum(full[p] for p in passes) * 1e3
+            if removed:
+                cost = sum(full[p] for p in removed) * 1e3
                 cost_s, share = f"{cost:.3f}", f"{100 * saved / cost:.0f}%" if cost > 0 else "-"
             else:
                 cost_s, share = "(terms inside other passes)", "-"
             psum = sum(b[p] for p in passes(b)) * 1e3
             speed = b["items_per_second"] / full["items_per_second"]
             print(f"| {what} | {ms:.3f} | {saved:+.3f} | {cost_s} | {share} | {psum:.3f} | "
-                  f"{b['items_per_second'] / 1e6:.2f} | {speed:.2f}x |")
+                  f"{b['items_per_second'] / 1e6:.2f} | {fluid_rate(b)} | {speed:.2f}x |")
         print()
         print("Per-pass times of the full scheme (ms/step): " +
               ", ".join(f"{p[2:]} {full[p] * 1e3:.3f}" for p in passes(full)) + "\n")

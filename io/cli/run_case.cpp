@@ -219,6 +219,9 @@ class RunLoop {
   double lastGoodVmax_ms_ = 0.0;  ///< its largest fluid speed
   double lastGoodTime_s_;
   long lastGoodStep_;
+  /// Particles advanced, summed over this session's steps: all of them, and the fluid alone (the
+  /// figure a large plate does not inflate).
+  double particleSteps_ = 0.0, fluidParticleSteps_ = 0.0;
 };
 
 template <int D>
@@ -277,6 +280,8 @@ int RunLoop<D>::run() {
     }
     try {
       const auto ids = sim_.advance(pr_.dt_s);
+      particleSteps_ += static_cast<double>(sim_.store().size());
+      fluidParticleSteps_ += static_cast<double>(sim_.store().nFluid);
       if (!ids.empty()) {
         pr_.dropped += static_cast<long>(ids.size());
         std::string list;
@@ -340,11 +345,11 @@ int RunLoop<D>::run() {
 
 template <int D>
 void RunLoop<D>::printSummary(int exitCode, double wall) const {
-  const double particleSteps = static_cast<double>(sim_.steps()) * static_cast<double>(sim_.store().size());
   std::printf("%s at t = %.6g s (T = %.4f) after %ld steps\n", exitCode == kOk ? "finished" : "stopped",
               sim_.time(), sim_.time() / c_.referenceTime_s, sim_.steps());
-  std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %ld frames in %s\n", wall,
-              particleSteps / std::max(wall, 1e-9), omp_get_max_threads(), pr_.nextFrameIndex, opt_.outDir.c_str());
+  std::printf("wall time %.2f s, %.3g particle-steps/s (%d threads), %.3g fluid particle-steps/s, %ld frames in %s\n",
+              wall, particleSteps_ / std::max(wall, 1e-9), omp_get_max_threads(),
+              fluidParticleSteps_ / std::max(wall, 1e-9), pr_.nextFrameIndex, opt_.outDir.c_str());
   std::printf("pass times (s):");
   for (const StepPass& p : sim_.step()) std::printf("%s %s %.2f", &p == &sim_.step().front() ? "" : ",", p.name.c_str(), p.seconds);
   std::printf("\n");
