@@ -42,6 +42,7 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   for (int warm = 0; warm < kWarmUpSteps; ++warm) sim.advance(dt);
   std::vector<double> before;
   for (const StepPass& p : sim.step()) before.push_back(p.seconds);
+  const long buildsBefore = sim.neighbourBuilds();
   for (auto _ : state) sim.advance(dt);
   const auto steps = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations() * sim.store().size());
@@ -50,8 +51,9 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   // Seconds per step of each pass the scheme runs, by its name in the step table.
   for (std::size_t k = 0; k < sim.step().size(); ++k)
     state.counters["s_" + sim.step()[k].name] = benchmark::Counter((sim.step()[k].seconds - before[k]) / steps);
+  state.counters["list_builds_per_step"] = static_cast<double>(sim.neighbourBuilds() - buildsBefore) / steps;
   state.counters["bytes_per_particle"] =
-      static_cast<double>(sim.store().bytesAllocated() + sim.neighbours().bytesAllocated()) /
+      static_cast<double>(sim.store().bytesAllocated() + sim.neighbourBytes()) /
       static_cast<double>(sim.store().size());
 }
 

@@ -63,10 +63,22 @@ std::size_t encodeDifferences(const std::int32_t* js, std::size_t found, std::in
   return w;
 }
 
+/// Sort [begin, end) ascending. By insertion: a particle's candidates come row of cells by row,
+/// and the store is kept in cell order, so they are nearly sorted already.
+void sortRun(std::int32_t* begin, std::int32_t* end) {
+  for (std::int32_t* p = begin + 1; p < end; ++p) {
+    const std::int32_t v = *p;
+    std::int32_t* q = p;
+    for (; q > begin && q[-1] > v; --q) *q = q[-1];
+    *q = v;
+  }
+}
+
 }  // namespace
 
 template <int D>
-void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out) {
+void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out,
+                               bool sortByIndex) {
   // The scratch (3D, or any periodic axis): out.found[0] = i (what the first difference is taken
   // from), then i's neighbours. 2D without periodic axes writes to the block and never reads it.
   const bool scratch = kDelta || cells.anyPeriodic();
@@ -81,6 +93,7 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
       if (found == out.found.size()) out.found.resize(2 * found + 64);
       out.found[found++] = static_cast<std::int32_t>(j);
     });
+    if (sortByIndex) sortRun(out.found.data() + 1, out.found.data() + found);
   } else {
     // The visitor's rows and candidates in its order, kept without a branch: every candidate is
     // written, and the count advances only for a neighbour (r < cutoff, j != i) by the visitor's
@@ -150,6 +163,7 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
         used += static_cast<std::size_t>((r2 < cut2) & (j != i));
       }
     }
+    if (sortByIndex) sortRun(data + base, data + used);
     if constexpr (!kDelta) {  // 2D: written in place
       first_[static_cast<std::size_t>(i)] = data + base;
       count_[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(used - base);
@@ -176,6 +190,18 @@ void NeighbourList<D>::collect(const ParticleStore<D>& store, const CellList<D>&
 
 template <int D>
 void NeighbourList<D>::build(const ParticleStore<D>& store, const CellList<D>& cells) {
+  skinnedCut2_ = 0.0;
+  build(store, cells, false);
+}
+
+template <int D>
+void NeighbourList<D>::buildWithSkin(const ParticleStore<D>& store, const CellList<D>& cells, double cutoff_m) {
+  skinnedCut2_ = cutoff_m * cutoff_m;
+  build(store, cells, true);
+}
+
+template <int D>
+void NeighbourList<D>::build(const ParticleStore<D>& store, const CellList<D>& cells, bool sortByIndex) {
   cells_ = &cells;
   const Index n = store.nFluid;
   first_.resize(static_cast<std::size_t>(n));
@@ -195,7 +221,7 @@ void NeighbourList<D>::build(const ParticleStore<D>& store, const CellList<D>& c
     out.wordsUsed = 0;
     out.begin = begin;
     out.end = end;
-    for (Index i = begin; i < end; ++i) collect(store, cells, i, out);
+    for (Index i = begin; i < end; ++i) collect(store, cells, i, out, sortByIndex);
     out.wordsUsed += out.used;
     Index pairs = 0;
     for (Index i = begin; i < end; ++i) pairs += count_[static_cast<std::size_t>(i)];

@@ -61,7 +61,17 @@ class NeighbourList {
   /// `cells` must outlive the list's use (x_ij on periodic axes is taken from it).
   void build(const ParticleStore<D>& store, const CellList<D>& cells);
 
-  /// Call f(j, x_ij, r_ij) for every neighbour j of fluid particle i, as CellList::forEachNeighbor.
+  /// A Verlet list: the pairs within cells.cutoff() = cutoff_m + skin, each particle's sorted by
+  /// j, for reuse over the following steps while no particle has moved more than skin / 2 (the
+  /// caller checks that). Why sorted: the sums then take the pairs within cutoff_m in an order that
+  /// does not depend on when the list was built, so the result does not depend on the skin or on
+  /// where a run was resumed. The pairs beyond cutoff_m stay in the list: the block sweeps
+  /// (nextBlock) get them and their terms are exactly zero (every term carries the kernel
+  /// gradient, 0 beyond the support); forEachNeighbor skips them.
+  void buildWithSkin(const ParticleStore<D>& store, const CellList<D>& cells, double cutoff_m);
+
+  /// Call f(j, x_ij, r_ij) for every neighbour j of fluid particle i, as CellList::forEachNeighbor
+  /// (with a skin: the pairs within the cutoff only, in j order).
   template <class F>
   void forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const;
 
@@ -114,13 +124,18 @@ class NeighbourList {
   };
   static constexpr std::size_t kBlockEntries = (std::size_t{1} << 18) / sizeof(Word);  ///< 256 KiB
 
-  void collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out);
+  /// `sortByIndex`: i's neighbours in j order (buildWithSkin), else in the visitor's.
+  void collect(const ParticleStore<D>& store, const CellList<D>& cells, Index i, Blocks& out, bool sortByIndex);
+  void build(const ParticleStore<D>& store, const CellList<D>& cells, bool sortByIndex);
 
   std::vector<Blocks> threads_;
   std::vector<const Word*> first_;  ///< where particle i's encoded neighbours start
   std::vector<std::int32_t> count_;         ///< how many
   std::vector<Index> split_;                ///< threadRange boundaries (threads + 1) of the last build
   const CellList<D>* cells_ = nullptr;
+  /// With a skin: the square of the interaction cutoff, below which forEachNeighbor visits a pair.
+  /// Without (0): every pair of the list is within it.
+  double skinnedCut2_ = 0.0;
 };
 
 /// The next j of an encoded list (see the file comment).
@@ -190,7 +205,8 @@ inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i
   const std::int32_t n = count_[static_cast<std::size_t>(i)];
   std::array<double, D> xi;
   for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
-  if (cells_->anyPeriodic()) {
+  if (cells_->anyPeriodic() || skinnedCut2_ > 0.0) {
+    const double cut2 = skinnedCut2_;
     for (std::int32_t k = 0; k < n; ++k) {
       const Index j = decodeNeighbour(word, last);
       std::array<double, D> xij;
@@ -199,7 +215,7 @@ inline void NeighbourList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i
         xij[d] = cells_->separation(d, xi[d], s.x()[d][j]);
         r2 += xij[d] * xij[d];
       }
-      f(j, xij, std::sqrt(r2));
+      if (cut2 == 0.0 || r2 < cut2) f(j, xij, std::sqrt(r2));
     }
     return;
   }

@@ -1,8 +1,9 @@
 #pragma once
 /// @file reduction.hpp
 /// @brief reduceOver: every reduction over a range of particles (the time step's v_max and a_max,
-/// shifting's U_max, the diagnostics) goes through this one helper, so that a distributed run can
-/// make them global across domains in one place (each rank's accumulator merged, then shared).
+/// shifting's U_max, the neighbour list's largest displacement, the diagnostics) goes through
+/// this one helper, so that a distributed run can make them global across domains in one place
+/// (each rank's accumulator merged, then shared).
 ///
 /// An accumulator is a value with add(i) (take particle i), merge(other) (take another part's
 /// result) and `static constexpr bool kOrderIndependent`. An order-independent one (maxima,
@@ -12,6 +13,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -32,6 +34,27 @@ struct LargestNorm2 {
     value = std::max(value, n2);
   }
   void merge(const LargestNorm2& o) { value = std::max(value, o.value); }
+};
+
+/// The largest squared distance a fluid particle has moved from `from`, the minimum image along a
+/// periodic axis (a particle wrapped across the period has not moved far).
+template <int D>
+struct LargestDisplacement2 {
+  std::span<const Eigen::ArrayXd, D> x, from;
+  std::array<double, D> period;  ///< 0 along a non-periodic axis
+  double value = 0.0;
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index i) {
+    double n2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      double dx = x[d][i] - from[d][i];
+      if (dx > 0.5 * period[d]) dx -= period[d];
+      else if (dx < -0.5 * period[d]) dx += period[d];
+      n2 += dx * dx;
+    }
+    value = std::max(value, n2);
+  }
+  void merge(const LargestDisplacement2& o) { value = std::max(value, o.value); }
 };
 
 template <class Acc>

@@ -51,6 +51,10 @@ struct NumericsSettings {
   bool transportVelocity = false;
   /// Its background pressure p_b (Pa); empty = rho0 c0^2 (transportBackgroundPressure()).
   std::optional<double> transportBackgroundPressure_Pa;
+  /// The neighbour list's skin in spacings: pairs within 2h + skin are kept, and the list is
+  /// rebuilt once a fluid particle has moved skin / 2 since its build. 0 = rebuilt every step.
+  double neighbourSkin_dx = kDefaultNeighbourSkin_dx;
+  static constexpr double kDefaultNeighbourSkin_dx = 0.3;
 };
 
 struct TimeSettings {

@@ -16,6 +16,7 @@
 #include "engine/passes/wall_stress.hpp"
 #include "engine/passes/wall_velocity.hpp"
 #include "engine/parallel.hpp"
+#include "engine/reduction.hpp"
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/density_diffusion.hpp"
@@ -70,6 +71,9 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
   typename CellList<D>::Periodic periodic{};
   for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
   cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_, periodic);
+  const double skin_m = settings_.numerics.neighbourSkin_dx * settings_.numerics.spacing_m;
+  if (skin_m > 0.0 && (scheme_.stress || scheme_.transportVelocity))
+    listCells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_ + skin_m, periodic);
   switch (scheme_.kernel) {
     case KernelType::CubicSpline: buildStep(kernels::CubicSpline<D>(h_)); break;
     case KernelType::WendlandC2: buildStep(kernels::WendlandC2<D>(h_)); break;
@@ -112,7 +116,7 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
          handleEscapees();
        }},
       {"cell_list", true, true, [this](double) { rebuildCells(); }},
-      {"neighbour_list", sc.stress || sc.transportVelocity, true, [this](double) { neighbours_.build(store_, *cells_); }},
+      {"neighbour_list", sc.stress || sc.transportVelocity, true, [this](double) { updateNeighbours(); }},
       {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }},
       {"wall_pressure", sc.walls, true,
        [this, kernel, g](double) { wallPressurePass(store_, *cells_, kernel, eos_, g, settings_.physics.clampWallPressure); }},
@@ -225,9 +229,40 @@ void Simulation<D>::rebuildCells() {
     const ParticleRange fluid = store_.fluid();
     for (std::int32_t j : cells_->sorted())
       if (fluid.contains(j)) order.push_back(j);
-    if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) store_.permuteFluid(order);
+    if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) {
+      store_.permuteFluid(order);
+      listStale_ = true;
+    }
   }
   cells_->build(store_);
+}
+
+template <int D>
+void Simulation<D>::updateNeighbours() {
+  if (!listCells_) {
+    neighbours_.build(store_, *cells_);
+    ++neighbourBuilds_;
+    return;
+  }
+  if (!listStale_) {
+    std::array<double, D> period{};
+    for (int d = 0; d < D; ++d)
+      if (settings_.domain.periodic[d]) period[d] = settings_.domain.max[d] - settings_.domain.min[d];
+    const double moved2 =
+        reduceOver(store_.fluid(), LargestDisplacement2<D>{store_.x(), listPositions_, period}).value;
+    const double halfSkin_m = 0.5 * settings_.numerics.neighbourSkin_dx * settings_.numerics.spacing_m;
+    if (moved2 <= halfSkin_m * halfSkin_m) return;
+  }
+  buildSkinnedNeighbours();
+}
+
+template <int D>
+void Simulation<D>::buildSkinnedNeighbours() {
+  listCells_->build(store_);
+  neighbours_.buildWithSkin(store_, *listCells_, 2.0 * h_);
+  for (int d = 0; d < D; ++d) listPositions_[d] = store_.x()[d].head(store_.nFluid);
+  listStale_ = false;
+  ++neighbourBuilds_;
 }
 
 template <int D>
@@ -289,7 +324,10 @@ void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
   time_s_ = time_s;
   steps_ = steps;
   cells_->build(store_);
-  if (scheme_.particleShifting && scheme_.stress) neighbours_.build(store_, *cells_);  // the shifting pass reads it first
+  listStale_ = true;
+  // The shifting pass reads the list first. (A skinned list built here takes the pairs in j order,
+  // as the uninterrupted run's list does, so the sums come out as the uninterrupted run's.)
+  if (scheme_.particleShifting && scheme_.stress) updateNeighbours();
 }
 
 template <int D>
@@ -315,6 +353,7 @@ void Simulation<D>::handleEscapees() {
                           ids);
   }
   s.removeFluid(out);
+  listStale_ = true;
   dropped_ = std::move(ids);
 }
 

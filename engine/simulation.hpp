@@ -78,6 +78,16 @@ class Simulation {
   const std::vector<StepPass>& step() const { return step_; }
   /// The neighbour list (empty unless the scheme has two fluid sweeps, see neighbours_).
   const NeighbourList<D>& neighbours() const { return neighbours_; }
+  /// How many times the neighbour list has been built (with a skin: fewer than the steps).
+  long neighbourBuilds() const { return neighbourBuilds_; }
+  /// Bytes the neighbour list keeps from step to step: the list, and with a skin the build
+  /// positions and its cell list's two indices per particle.
+  std::size_t neighbourBytes() const {
+    std::size_t bytes = neighbours_.bytesAllocated();
+    for (const auto& x : listPositions_) bytes += static_cast<std::size_t>(x.size()) * sizeof(double);
+    if (listCells_) bytes += 2 * sizeof(std::int32_t) * static_cast<std::size_t>(store_.size());
+    return bytes;
+  }
   /// The neighbour grid as last built (on the current positions, in the store's order).
   const CellList<D>& cells() const { return *cells_; }
 
@@ -112,6 +122,12 @@ class Simulation {
   void computeDerivatives();
   /// Keep fluid particles in cell order every kReorderInterval steps, then rebuild the cell list.
   void rebuildCells();
+  /// The neighbour list on the current positions: rebuilt every step without a skin; with one,
+  /// only when it is stale (the store permuted or shrunk, or a fluid particle moved more than
+  /// half the skin since the last build).
+  void updateNeighbours();
+  /// Build the skinned list (listCells_, neighbours_) on the current positions and keep them.
+  void buildSkinnedNeighbours();
   /// Wrap fluid particle i back into the box on periodic axes; false if it is outside the box
   /// (or its position is NaN).
   bool wrapIntoDomain(Eigen::Index i);
@@ -130,6 +146,13 @@ class Simulation {
   /// velocity gradient and hydro; transport velocity on: its two passes); with one sweep, it scans
   /// the cell list directly.
   NeighbourList<D> neighbours_;
+  /// With a skin (numerics.neighbour_skin > 0): the cells the list is built from (edge 2h + skin),
+  /// the fluid positions it was built on, and whether it must be rebuilt whatever they say. Null
+  /// and unused without a skin (the list is built from cells_ every step).
+  std::unique_ptr<CellList<D>> listCells_;
+  std::array<Eigen::ArrayXd, D> listPositions_;
+  bool listStale_ = true;
+  long neighbourBuilds_ = 0;
   LeapfrogIntegrator<D> integrator_;
   /// Particle shifting (numerics.particle_shifting > 0); empty when off.
   std::optional<ParticleShifting<D>> shifting_;

@@ -192,6 +192,8 @@ class CaseValidator {
     n.transportVelocity = r.boolean("transport_velocity").value_or(false);
     n.transportBackgroundPressure_Pa =
         r.number("transport_background_pressure", "Pa", Need::Optional, kPositive);
+    n.neighbourSkin_dx = r.number("neighbour_skin", "", Need::Optional, inClosedRange(0.0, 2.0))
+                             .value_or(NumericsSettings::kDefaultNeighbourSkin_dx);
     if (n.transportBackgroundPressure_Pa && !n.transportVelocity)
       r.fail("transport_background_pressure", "Pa",
              "only applies with numerics.transport_velocity = true: it is the transport velocity's "
@@ -286,7 +288,8 @@ class CaseValidator {
     }
     d.periodic = axes;
     if (!domainOk_ || !spacing_) return;
-    const double support = 2.0 * settings().numerics.smoothingRatio * *spacing_;
+    // The neighbour list's cells span the support and the skin.
+    const double support = (2.0 * settings().numerics.smoothingRatio + settings().numerics.neighbourSkin_dx) * *spacing_;
     for (int a = 0; a < *dim_; ++a) {
       if (!axes[a]) continue;
       const double period = d.max[a] - d.min[a];
@@ -298,8 +301,8 @@ class CaseValidator {
                            kAxisNames[a], rounded(period), plain(*spacing_), rounded(cells)));
       } else if (period < 3.0 * support) {
         r.fail("periodic", "",
-               fmt::format("the period along {} ({} m) must be at least 3 kernel supports "
-                           "(3 x 2h = {} m)",
+               fmt::format("the period along {} ({} m) must be at least 3 kernel supports and "
+                           "neighbour skins (3 x (2h + numerics.neighbour_skin dx) = {} m)",
                            kAxisNames[a], rounded(period), rounded(3.0 * support)));
       }
     }

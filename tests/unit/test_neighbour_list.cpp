@@ -1,10 +1,12 @@
 // The per-step neighbour list must give the passes exactly what the cell list's visitor gives:
 // the same j in the same order with bit-identical x_ij and r (so a sweep over either is bit for
-// bit the same), also across its storage blocks, on periodic axes, and in 3D.
+// bit the same), also across its storage blocks, on periodic axes, and in 3D. With a skin: the
+// visitor's pairs in j order.
 #include <gtest/gtest.h>
 
 #include <omp.h>
 
+#include <algorithm>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -134,4 +136,56 @@ TEST(NeighbourList, SameVisits3DAndAllInOneCell) {
   std::vector<std::array<double, 3>> clump(300);
   for (auto& p : clump) p = {tight(rng), tight(rng), tight(rng)};
   expectListMatchesVisitor<3>(clump, 0.1, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+}
+
+namespace {
+
+/// A list with a skin: forEachNeighbor gives the visitor's pairs within `cutoff` and the blocks
+/// every pair within cutoff + skin, both in j order, with the visitor's x_ij and r.
+template <int D>
+void expectSkinnedListIsTheVisitorsByIndex(const std::vector<std::array<double, D>>& points, double cutoff,
+                                           double skin, std::array<double, D> lo, std::array<double, D> hi,
+                                           typename CellList<D>::Periodic periodic = {}) {
+  ParticleStore<D> s;
+  s.resize(static_cast<Eigen::Index>(points.size()), 0, 0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int d = 0; d < D; ++d) s.x()[d][static_cast<Eigen::Index>(i)] = points[i][d];
+  CellList<D> cells(lo, hi, cutoff, periodic), wide(lo, hi, cutoff + skin, periodic);
+  cells.build(s);
+  wide.build(s);
+  omp_set_num_threads(2);
+  NeighbourList<D> list;
+  list.buildWithSkin(s, wide, cutoff);
+  auto byIndex = [](Visit<D> v) {
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    return v;
+  };
+  long inCutoff = 0, inSkin = 0;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
+    const Visit<D> expected = byIndex(visits<D>(cells, s, i)), expectedWide = byIndex(visits<D>(wide, s, i));
+    inCutoff += static_cast<long>(expected.size());
+    inSkin += static_cast<long>(expectedWide.size());
+    if (visits<D>(list, s, i) != expected || blockVisits<D>(list, s, i) != expectedWide) {
+      ADD_FAILURE() << "particle " << i;
+      return;
+    }
+  }
+  EXPECT_EQ(list.pairs(), inSkin);
+  EXPECT_GT(inSkin, inCutoff + inCutoff / 10);  // the skin holds pairs beyond the cutoff
+}
+
+}  // namespace
+
+TEST(NeighbourList, WithASkinThePairsInIndexOrder) {
+  // Random order: the candidates come far from sorted, so the sort is exercised.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 2>> pts(20000);
+  for (auto& p : pts) p = {u(rng), u(rng)};
+  expectSkinnedListIsTheVisitorsByIndex<2>(pts, 0.02, 0.004, {0.0, 0.0}, {1.0, 1.0});
+  expectSkinnedListIsTheVisitorsByIndex<2>(pts, 0.02, 0.004, {0.0, 0.0}, {1.0, 1.0}, {true, false});
+  std::vector<std::array<double, 3>> pts3(20000);
+  for (auto& p : pts3) p = {u(rng), u(rng), u(rng)};
+  expectSkinnedListIsTheVisitorsByIndex<3>(pts3, 0.08, 0.015, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+  expectSkinnedListIsTheVisitorsByIndex<3>(pts3, 0.08, 0.015, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true});
 }

@@ -92,6 +92,10 @@ TEST(Scheme, NoStressEqualsZeroViscosity) {
   Settings st = scenes::dropImpact(1e-3);
   st.physics.viscosity_Pas = 0.0;
   st.physics.avAlpha = 0.5;  // something must keep an inviscid impact tame
+  // With stress the sweeps run over the neighbour list, without over the cell list; with a skin
+  // the list holds the pairs in j order, not the cell list's, and the sums differ at round-off.
+  // Without a skin both are in the cell list's order, so only the term itself can differ.
+  st.numerics.neighbourSkin_dx = 0.0;
   Scheme forcedOn = resolveScheme(st, true);
   forcedOn.stress = true;  // velocity gradient, wall stress and the tau pair terms, all with eta = 0
   const Scheme off = resolveScheme(st, true);
