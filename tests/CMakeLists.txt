@@ -55,3 +55,5 @@ add_test(NAME cli_health COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/health.sh 
 set_tests_properties(cli_health PROPERTIES LABELS validation TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bad_input PROPERTIES LABELS validation TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME cli_omp_waiting COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/omp_waiting.sh $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_omp_waiting PROPERTIES LABELS validation TIMEOUT 120)

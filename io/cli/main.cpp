@@ -6,10 +6,12 @@
 #include <exception>
 
 #include "io/case_file.hpp"
+#include "io/cli/omp_waiting.hpp"
 #include "io/cli/run_case.hpp"
 
 int main(int argc, char** argv) {
   using namespace sph::io;
+  chooseOmpWaiting(argv);
   CLI::App app{"sph: weakly compressible SPH for free-surface flows (drop impact on a wall)"};
   app.require_subcommand(1);
 

@@ -15,6 +15,7 @@
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/cli/omp_waiting.hpp"
 #include "io/cli/stop_signal.hpp"
 #include "io/pvd_series.hpp"
 #include "io/timeseries.hpp"
@@ -40,6 +41,7 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
   const Settings& st = c.settings;
   const StepLimits lim = sim.limits();
   const double dt = sim.nextStep();
+  fmt::print(out, "threads: {}, OpenMP waiting: {}\n", omp_get_max_threads(), ompWaitingDescription());
   fmt::print(out, "case {} ({}): {}D, {} fluid + {} wall + {} dummy = {} particles\n", c.name,
              c.sourceName, D, s.nFluid, s.nWall, s.nDummy, s.size());
   {
@@ -365,7 +367,6 @@ int runTyped(const CaseFile& c, const RunOptions& opt) {
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }
-  std::printf("threads: %d\n", omp_get_max_threads());
   printScene(c, sim, stdout);
   std::fflush(stdout);
   RunLoop<D> loop(c, opt, sim, RunProgress{});
@@ -384,7 +385,6 @@ int resumeTyped(const std::filesystem::path& dir, const RunOptions& opt) {
   } catch (const std::invalid_argument& e) {
     throw CheckpointError(fmt::format("{}: {}", file.string(), e.what()));
   }
-  std::printf("threads: %d\n", omp_get_max_threads());
   printScene(c, sim, stdout);
   std::printf("resuming from %s: step %ld, t = %.6g s (T = %.4f)\n", file.c_str(), sim.steps(), sim.time(),
               sim.time() / c.referenceTime_s);
