@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <atomic>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -102,18 +101,6 @@ void BM_Step_EllipticalDrop(benchmark::State& s) {
   });
 }
 
-/// What one OpenMP parallel region costs to open and close, empty: a step opens about ten (one per
-/// neighbour pass), so set this against BM_Step_Drop's time to see whether merging them would pay.
-void BM_OpenMpRegion(benchmark::State& s) {
-  const int nThreads = static_cast<int>(s.range(0));
-  std::atomic<int> entered{0};
-  for (auto _ : s) {
-#pragma omp parallel num_threads(nThreads)
-    entered.fetch_add(1, std::memory_order_relaxed);
-  }
-  benchmark::DoNotOptimize(entered.load());
-}
-
 void threads(benchmark::internal::Benchmark* b) {
   b->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 }
@@ -127,5 +114,4 @@ BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoGravity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoWalls)->Apply(threads);
 BENCHMARK(BM_Step_EllipticalDrop)->Apply(threads);
-BENCHMARK(BM_OpenMpRegion)->ArgName("threads")->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step_DamBreak2D)->Apply([](auto* b) { bench::sizesAndThreads(b); });
