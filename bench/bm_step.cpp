@@ -58,7 +58,8 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
   for (std::size_t k = 0; k < sim.step().size(); ++k)
     state.counters["s_" + sim.step()[k].name] = benchmark::Counter((sim.step()[k].seconds - before[k]) / steps);
   state.counters["bytes_per_particle"] =
-      static_cast<double>(sim.store().bytesAllocated() + sim.neighbours().bytesAllocated()) /
+      static_cast<double>(sim.store().bytesAllocated() + sim.neighbours().bytesAllocated() +
+                          sim.wallActivity().bytesAllocated()) /
       static_cast<double>(sim.store().size());
 }
 

@@ -81,6 +81,8 @@ class Simulation {
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   /// The neighbour grid as last built (on the current positions, in the store's order).
   const CellList<D>& cells() const { return *cells_; }
+  /// The wall and dummy particles the wall passes visit this step.
+  const WallActivity<D>& wallActivity() const { return wallActivity_; }
 
   /// Stability limits of the current state.
   StepLimits limits() const { return stepLimits(store_, settings_); }
