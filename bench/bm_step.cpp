@@ -70,6 +70,12 @@ void BM_Step_DamBreak2D(benchmark::State& state) {
 }
 
 void BM_Step_Drop(benchmark::State& s) { runSteps(s, [](Settings&) {}); }
+/// The drop with the neighbour list's skin at range(0) / 10 spacings (0: rebuilt every step).
+void BM_Step_Drop_Skin(benchmark::State& s) {
+  Settings st = dropScene();
+  st.numerics.neighbourSkin_dx = static_cast<double>(s.range(0)) / 10.0;
+  runSteps(s, st, static_cast<int>(s.range(1)));
+}
 void BM_Step_Drop_NoEnergy(benchmark::State& s) {
   runSteps(s, [](Settings& st) { st.physics.computeEnergy = false; });
 }
@@ -123,6 +129,12 @@ void threads(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_Step_Drop)->Apply(threads);
+BENCHMARK(BM_Step_Drop_Skin)
+    ->ArgNames({"skin_tenths_dx", "threads"})
+    ->ArgsProduct({{0, 1, 2, 3, 5}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK(BM_Step_Drop_NoEnergy)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoArtificialViscosity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);

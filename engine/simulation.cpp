@@ -227,7 +227,9 @@ void Simulation<D>::rebuildCells() {
     std::vector<Eigen::Index> order;
     order.reserve(static_cast<std::size_t>(store_.nFluid));
     const ParticleRange fluid = store_.fluid();
-    for (std::int32_t j : cells_->sorted())
+    // With a skin, in the order of the list's own cells: its candidates then come nearly in j
+    // order, which is the order the list keeps.
+    for (std::int32_t j : (listCells_ ? *listCells_ : *cells_).sorted())
       if (fluid.contains(j)) order.push_back(j);
     if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) {
       store_.permuteFluid(order);
