@@ -1,7 +1,8 @@
 #pragma once
 /// @file neighbour_list.hpp
-/// @brief The neighbours of every fluid particle, collected once a step from the cell list and
-/// shared by the step's fluid sweeps (velocity gradient, hydro).
+/// @brief The neighbours of every fluid particle, collected from a cell list and shared by the
+/// step's fluid sweeps (velocity gradient, hydro): every step (build), or with a skin as a Verlet
+/// list reused over several steps (buildWithSkin; Simulation::updateNeighbours decides when).
 ///
 /// Why: the cell scan looks at ~3x (2D) to ~5x (3D) more candidates than it finds neighbours, and
 /// the accept/reject branch is unpredictable; with a list, that scan is done once per step instead

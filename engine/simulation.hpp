@@ -104,7 +104,9 @@ class Simulation {
   /// Continue from a saved state (a checkpoint): the store as it was after step `steps` at
   /// `time_s`, with its derivatives and predicted fields. Only the cell list is rebuilt, on the
   /// saved positions in the saved order, which is what the uninterrupted run holds at that point
-  /// (its next cell-order permutation reads it), so the run goes on bit for bit. Throws
+  /// (its next cell-order permutation reads it), so the run goes on bit for bit. A skinned
+  /// neighbour list is rebuilt at the next step: its pairs in j order make the sums those of the
+  /// uninterrupted run's older list. Throws
   /// std::invalid_argument if the store's fields do not match this scheme's.
   void restore(ParticleStore<D> store, double time_s, long steps);
 
@@ -142,9 +144,9 @@ class Simulation {
   double transportPressure_Pa_;  ///< p_b of the transport-velocity formulation (used only when on)
   kernels::Tait eos_;
   std::unique_ptr<CellList<D>> cells_;
-  /// The fluid particles' neighbours, rebuilt each step when two sweeps or more use them (stress on:
-  /// velocity gradient and hydro; transport velocity on: its two passes); with one sweep, it scans
-  /// the cell list directly.
+  /// The fluid particles' neighbours, kept when two sweeps or more use them (stress on: velocity
+  /// gradient and hydro; transport velocity on: its two passes); with one sweep, it scans the cell
+  /// list directly. Rebuilt every step, or with a skin when stale (updateNeighbours).
   NeighbourList<D> neighbours_;
   /// With a skin (numerics.neighbour_skin > 0): the cells the list is built from (edge 2h + skin),
   /// the fluid positions it was built on, and whether it must be rebuilt whatever they say. Null
