@@ -227,11 +227,10 @@ void Simulation<D>::rebuildCells() {
     std::vector<Eigen::Index> order;
     order.reserve(static_cast<std::size_t>(store_.nFluid));
     const ParticleRange fluid = store_.fluid();
-    // With a skin, in the order of the list's own cells, binned anew here: its candidates then
-    // come nearly in j order, the order the list keeps; and the order is the same whenever the
-    // list was last built (a resumed run permutes as the uninterrupted one).
-    if (listCells_) listCells_->build(store_);
-    for (std::int32_t j : (listCells_ ? *listCells_ : *cells_).sorted())
+    // In the order of cells_ with a skin too, not of the list's wider cells: the permutation,
+    // and with it the pairs' j order, then depends neither on the skin nor on when the list was
+    // last built (a resumed run permutes as the uninterrupted one).
+    for (std::int32_t j : cells_->sorted())
       if (fluid.contains(j)) order.push_back(j);
     if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) {
       store_.permuteFluid(order);
