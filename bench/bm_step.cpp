@@ -86,6 +86,12 @@ void BM_Step_Drop3D(benchmark::State& s) {
   st.fluids.at(0).centre[2] = (std::floor(st.fluids[0].radius_m / dx) + 1.5) * dx;
   runSteps<3>(s, st, static_cast<int>(s.range(0)));
 }
+/// The drop with the neighbour list's skin at range(0) / 10 spacings (0: rebuilt every step).
+void BM_Step_Drop_Skin(benchmark::State& s) {
+  Settings st = dropScene();
+  st.numerics.neighbourSkin_dx = static_cast<double>(s.range(0)) / 10.0;
+  runSteps(s, st, static_cast<int>(s.range(1)));
+}
 void BM_Step_Drop_NoEnergy(benchmark::State& s) {
   runSteps(s, [](Settings& st) { st.physics.computeEnergy = false; });
 }
@@ -128,6 +134,12 @@ void threads(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Step_Drop)->Apply(threads);
 BENCHMARK(BM_Step_Drop3D)->Apply(threads);
+BENCHMARK(BM_Step_Drop_Skin)
+    ->ArgNames({"skin_tenths_dx", "threads"})
+    ->ArgsProduct({{0, 1, 2, 3, 5}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK(BM_Step_Drop_NoEnergy)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoArtificialViscosity)->Apply(threads);
 BENCHMARK(BM_Step_Drop_NoViscosity)->Apply(threads);
