@@ -4,10 +4,17 @@
 # threads) of the two builds in turn, the order alternating each round (default 5 rounds), and
 # prints each benchmark's median ms/step of both, their ratio and every run. The machine's state
 # drifts within minutes; only ratios of interleaved runs mean much.
+# WAIT=passive (default) runs with OMP_WAIT_POLICY=passive; WAIT=N with GOMP_SPINCOUNT=N (sph's own
+# choice is 300: io/cli/omp_waiting.cpp); WAIT=libgomp with neither (libgomp's long default spin).
 set -euo pipefail
 old=$(realpath "$1"); new=$(realpath "$2"); rounds=${3:-5}
 filter=${4:-'BM_Step_Drop/threads|BM_Step_DamBreak2D/N:100000/'}
-export OMP_WAIT_POLICY=passive
+unset OMP_WAIT_POLICY GOMP_SPINCOUNT
+case "${WAIT:-passive}" in
+  passive) export OMP_WAIT_POLICY=passive ;;
+  libgomp) ;;
+  *) export GOMP_SPINCOUNT="$WAIT" ;;
+esac
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for r in $(seq 1 "$rounds"); do
