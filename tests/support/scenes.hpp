@@ -35,6 +35,22 @@ inline Settings dropImpact(double dx_m) {
   return st;
 }
 
+/// A 2D fluid block on a floor: its box from (x0, dx/2) to (x1, yTop), so its rows continue the
+/// wall's lattice one spacing above it, over the wall segment y = 0 from wallFrom to wallTo (normal
+/// +y, dummies below). dx is st.numerics.spacing_m.
+inline void addBlockOnFloor(Settings& st, double x0_m, double x1_m, double yTop_m, double wallFrom_m,
+                            double wallTo_m) {
+  FluidBlock b;
+  b.min = {x0_m, 0.5 * st.numerics.spacing_m, 0.0};
+  b.max = {x1_m, yTop_m, 0.0};
+  st.fluids.push_back(b);
+  WallSpec w;
+  w.from = {wallFrom_m, 0.0, 0.0};
+  w.to = {wallTo_m, 0.0, 0.0};
+  w.normal = {0.0, 1.0, 0.0};
+  st.walls.push_back(w);
+}
+
 /// A free square block of fluid, no walls, no gravity.
 inline Settings freeBlock2d(double dx_m, double viscosity_Pas, double alpha) {
   Settings st;

@@ -16,6 +16,7 @@
 #include "engine/scene_builder.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/tait.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace sph;
 
@@ -28,15 +29,7 @@ constexpr double kDx = 1e-3;
 ParticleStore<2> scene() {
   Settings st;
   st.numerics.spacing_m = kDx;
-  FluidBlock b;
-  b.min = {0.0, 0.5 * kDx, 0.0};
-  b.max = {10 * kDx, 8 * kDx, 0.0};
-  st.fluids.push_back(b);
-  WallSpec w;
-  w.from = {-0.005, 0.0, 0.0};
-  w.to = {0.075, 0.0, 0.0};
-  w.normal = {0.0, 1.0, 0.0};
-  st.walls.push_back(w);
+  scenes::addBlockOnFloor(st, 0.0, 10 * kDx, 8 * kDx, -0.005, 0.075);
   ParticleStore<2> s = buildScene<2>(st);
   s.activate(Field::Stress);
   s.activate(Field::NoSlipVelocity);

@@ -5,6 +5,7 @@
 #include "engine/passes/wall_pressure.hpp"
 #include "engine/scene_builder.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace sph;
 
@@ -22,15 +23,7 @@ Tank tank() {
   const double dx = 1e-3;
   t.H = 10.5 * dx;
   t.st.numerics.spacing_m = dx;
-  FluidBlock b;
-  b.min = {0.0, 0.5 * dx, 0.0};
-  b.max = {0.03, t.H, 0.0};
-  t.st.fluids.push_back(b);
-  WallSpec w;
-  w.from = {-0.005, 0.0, 0.0};
-  w.to = {0.035, 0.0, 0.0};
-  w.normal = {0.0, 1.0, 0.0};
-  t.st.walls.push_back(w);
+  scenes::addBlockOnFloor(t.st, 0.0, 0.03, t.H, -0.005, 0.035);
   t.s = buildScene<2>(t.st);
   return t;
 }

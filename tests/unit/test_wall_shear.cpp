@@ -11,6 +11,7 @@
 #include "kernels/artificial_viscosity.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace sph;
 
@@ -27,15 +28,7 @@ Traction wallTraction(double smoothingRatio) {
   st.physics.viscosity_Pas = eta;
   st.numerics.spacing_m = dx;
   st.numerics.smoothingRatio = smoothingRatio;
-  FluidBlock b;  // rows at y = dx, 2 dx, ...: one spacing above the wall row, as at rest
-  b.min = {0.0, 0.5 * dx, 0.0};
-  b.max = {0.06, 20.5 * dx, 0.0};
-  st.fluids.push_back(b);
-  WallSpec w;
-  w.from = {-0.01, 0.0, 0.0};
-  w.to = {0.07, 0.0, 0.0};
-  w.normal = {0.0, 1.0, 0.0};
-  st.walls.push_back(w);
+  scenes::addBlockOnFloor(st, 0.0, 0.06, 20.5 * dx, -0.01, 0.07);  // rows at y = dx, 2 dx, ..., as at rest
   ParticleStore<2> s = buildScene<2>(st);
   s.activate(Field::Stress);
   s.rhoPred().setConstant(1000.0);
