@@ -94,6 +94,14 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
     throw std::logic_error("scheme: wall slip and the Laplacian viscosity's wall velocity do not combine");
   if (sc.particleShifting) shifting_.emplace(settings_.numerics.particleShifting, settings_.numerics.spacing_m);
   auto [hydro, hydroTerms] = hydroSweep(kernel);
+  const auto velocityGradient = [this, kernel, law](auto correct) {
+    return [this, kernel, law, correct](double) {
+      if (shifting_)
+        velocityGradientPass(store_, neighbours_, kernel, law, correct, shifting_->riderFor(store_, kernel));
+      else
+        velocityGradientPass(store_, neighbours_, kernel, law, correct);
+    };
+  };
   struct Declared {
     const char* name;
     bool enabled;
@@ -130,13 +138,13 @@ void Simulation<D>::buildStep(const Kernel& kernel) {
        }},
       // Before the sweeps that read the walls' velocities.
       {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, wallActivity_, kernel); }},
-      sc.gradientCorrection
-          ? Declared{"velocity_gradient", sc.stress, true,
-                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law, std::true_type{}); },
-                     "corrected", law.writes()}
-          : Declared{"velocity_gradient", sc.stress, true,
-                     [this, kernel, law](double) { velocityGradientPass(store_, neighbours_, kernel, law); }, "",
-                     law.writes()},
+      // With shifting, the sweep also sums the concentration gradient of the next step's shift:
+      // its pairs and positions are the ones that shift sees (one walk over the pairs fewer).
+      sc.gradientCorrection ? Declared{"velocity_gradient", sc.stress, true, velocityGradient(std::true_type{}),
+                                       sc.particleShifting ? "corrected+concentration_gradient" : "corrected",
+                                       law.writes()}
+                            : Declared{"velocity_gradient", sc.stress, true, velocityGradient(std::false_type{}),
+                                       sc.particleShifting ? "concentration_gradient" : "", law.writes()},
       {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, wallActivity_, kernel, law); },
        "", law.writes()},
       {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, wallActivity_, kernel); },
@@ -336,6 +344,7 @@ void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
   steps_ = steps;
   cells_->build(store_);
   wallActivity_.reset();  // the saved boundary values are not those the last visits left
+  if (shifting_) shifting_->forgetSums();  // summed on the scene's store, not the saved one
   listStale_ = true;
   // The shifting pass reads the list first. (A skinned list built here takes the pairs in j order,
   // as the uninterrupted run's list does, so the sums come out as the uninterrupted run's.)

@@ -22,14 +22,16 @@ struct CubicSpline {
 
   double support() const { return kSupportRatio * h; }
 
+  /// Both pieces computed and one selected, without a branch (as gradFactor, and for the same
+  /// reason; a branch would also keep a pair-terms loop that calls it from vectorising). The
+  /// values are exactly those of the piecewise form.
   double W(double r) const {
     const double q = r * invH;
-    if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return sigma * 0.25 * t * t * t;
-    }
-    return 0.0;
+    const double inner = sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double t = 2.0 - q;
+    const double outer = sigma * 0.25 * t * t * t;
+    const double value = q < 1.0 ? inner : outer;
+    return q < 2.0 ? value : 0.0;
   }
 
   /// dW/dr.

@@ -22,12 +22,14 @@ struct WendlandC2 {
 
   double support() const { return kSupportRatio * h; }
 
+  /// Selected without a branch (a branch would keep a pair-terms loop that calls it from
+  /// vectorising); the values are exactly those of the branching form.
   double W(double r) const {
     const double q = r * invH;
-    if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     const double t2 = t * t;
-    return alpha * t2 * t2 * (2.0 * q + 1.0);
+    const double value = alpha * t2 * t2 * (2.0 * q + 1.0);
+    return q < 2.0 ? value : 0.0;
   }
 
   /// dW/dr = alpha * (-5 q) (1 - q/2)^3 / h.

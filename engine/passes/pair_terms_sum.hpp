@@ -16,6 +16,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <type_traits>
 
 #include "engine/neighbour_list.hpp"
@@ -68,5 +69,28 @@ template <int D, class Sums, class Neighbours, class TermsOf>
   }
   return sums;
 }
+
+/// A sweep that carries no other pass's sums (see WithRider).
+struct NoRider {};
+
+/// A sweep's own pair terms and sums side by side with a rider's: another pass's sums over the
+/// same pairs, added in the same walk so that the pairs are visited once (e.g. the shift's
+/// concentration gradient in the velocity-gradient sweep). Each part is added as it would be alone,
+/// so both come out bit for bit as in a sweep of their own.
+template <class OwnTerms, class RiderTerms>
+struct TermsWithRider {
+  OwnTerms own;
+  RiderTerms rider;
+};
+template <class OwnSums, class RiderSums>
+struct SumsWithRider {
+  OwnSums own{};
+  RiderSums rider{};
+  template <class Terms, std::size_t D>
+  void add(const Terms& t, const std::array<double, D>& x_ij) {
+    own.add(t.own, x_ij);
+    rider.add(t.rider, x_ij);
+  }
+};
 
 }  // namespace sph

@@ -23,6 +23,9 @@
 /// The fields are not re-interpolated to the new position: the shift is a small fraction of the
 /// distance the fastest particle moves in a step (|dr| ~ A U_max dt x h |grad C|), as in Sun et
 /// al.; the validation runs with the option on measure what that costs.
+/// Sweep 1 (grad C, div r) walks the same pairs as the velocity-gradient sweep of the step before,
+/// on the same positions: with the neighbour list it rides along in that sweep (riderFor) and the
+/// shift walks the pairs only for sweep 2, and there only for particles near a surface.
 /// Scratch arrays live here, allocated only when a case uses the option.
 #include <Eigen/Core>
 #include <algorithm>
@@ -32,6 +35,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -60,29 +64,28 @@ class ParticleShifting {
   void apply(ParticleStore<D>& s, const Neighbours& cells, const Kernel& kernel, double dt_s) {
     const ParticleRange fluid = s.fluid();  // the scratch arrays are indexed from its start, 0
     const Eigen::Index n = fluid.size();
-    resize(n);
+    const bool summed = summed_;
+    summed_ = false;
     const double wDx = kernel.W(dx_);
     const double uMax2 = reduceOver(fluid, LargestNorm2<D>{s.v()}).value;
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
     if (scale == 0.0) return;
     const bool parallel = n >= kMinParallelNeighbour;
 
-    // Sweep 1: concentration gradient and div r of each fluid particle. Over the neighbour list
-    // the pair terms are computed in SIMD lanes, then added in pair order (pair_terms_sum.hpp),
-    // so the sums are those of the visitor.
+    // Sweep 1: concentration gradient and div r of each fluid particle, unless a sweep over the
+    // same pairs and positions has already summed them (riderFor). Over the neighbour list the
+    // pair terms are computed in SIMD lanes, then added in pair order (pair_terms_sum.hpp), so the
+    // sums are those of the visitor.
+    if (!summed) {
+      resize(s);
+      const ConcentrationRider<Kernel> rider{this, &kernel, wDx};
 #pragma omp parallel if (parallel)
-    {
-      const auto [begin, end] = sweepRange(cells, s, omp_get_thread_num(), omp_get_num_threads());
-      for (Eigen::Index i = begin; i < end; ++i) {
-        const auto sums = sumPairTerms<D, SweepSums>(
-            s, cells, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-              double xg = 0.0;
-              for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
-              return pairTerms(s, j, r, kernel, wDx, xg);
-            });
-        for (int d = 0; d < D; ++d) gradC_[d][i] = sums.g[d];
-        divR_[i] = sums.divR / D;
-        nearSurface_[i] = 0;
+      {
+        const auto [begin, end] = sweepRange(cells, s, omp_get_thread_num(), omp_get_num_threads());
+        for (Eigen::Index i = begin; i < end; ++i)
+          rider.keep(i, sumPairTerms<D, SweepSums>(s, cells, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+            return rider.terms(s, j, x_ij, r);
+          }));
       }
     }
 
@@ -101,6 +104,9 @@ class ParticleShifting {
 
     // Sweep 2: each particle's shift, tangential near a surface. Written to shift_ first: the
     // sweep reads its neighbours' positions, which must not move under it.
+    const double* divR = divR_.data();
+    std::array<const double*, D> gradC;
+    for (int d = 0; d < D; ++d) gradC[d] = gradC_[d].data();
 #pragma omp parallel for schedule(static) if (parallel)
     for (Eigen::Index i = 0; i < n; ++i) {
       std::array<double, D> dr{};
@@ -110,14 +116,29 @@ class ParticleShifting {
           // The surface's inward direction here: the kernel-weighted grad C of the surface
           // particles around (itself included). Not i's own grad C alone: dr is parallel to it, so
           // projecting on it would leave nothing.
-          std::array<double, D> inward{};
+          // Over the list the terms come in SIMD lanes (pair_terms_sum.hpp). A pair that adds
+          // nothing (j not at a surface, or beyond the support: W = 0) adds a zero, which leaves
+          // the sum as the visitor's (which skips it): sums that start at +0 are never -0.0, and
+          // x + 0 = x for every other x. (grad C is such a sum, so its W(0) multiple is too.)
+          InwardSums init;
           if (divR_[i] < kSurfaceDivR)
-            for (int d = 0; d < D; ++d) inward[d] = kernel.W(0.0) * gradC_[d][i];
-          cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-            if (!fluid.contains(j) || divR_[j] >= kSurfaceDivR) return;
-            const double W = kernel.W(r);
-            for (int d = 0; d < D; ++d) inward[d] += W * gradC_[d][j];
-          });
+            for (int d = 0; d < D; ++d) init.inward[d] = kernel.W(0.0) * gradC_[d][i];
+          const auto [inward] = sumPairTerms<D, InwardSums>(
+              s, cells, i,
+              [&](Eigen::Index j, const std::array<double, D>&, double r) {
+                const double W = kernel.W(r);
+                const bool adds = divR[j] < kSurfaceDivR;  // walls: divR_ is +inf
+                InwardTerms t;
+                // Computed whatever j is (the arrays hold the walls too), then selected, the axes
+                // unrolled: a product under the condition, or a loop, keeps the lanes from vectorising.
+#pragma GCC unroll 3
+                for (int d = 0; d < D; ++d) {
+                  const double wg = W * gradC[d][j];
+                  t.w[d] = adds ? wg : 0.0;
+                }
+                return t;
+              },
+              init);
           double in2 = 0.0;
           for (int d = 0; d < D; ++d) in2 += inward[d] * inward[d];
           if (in2 > 0.0) {
@@ -156,22 +177,72 @@ class ParticleShifting {
       divR -= t.radialGrad;
     }
   };
-  template <class Kernel>
-  static PairTerms pairTerms(const ParticleStore<D>& s, Eigen::Index j, double r, const Kernel& kernel,
-                             double wDx, double xSquared) {
-    const double gf = kernel.gradFactor(r) * (s.m()[j] / s.rhoPred()[j]);  // walls carry theirs in rhoPred only
-    const double ratio = kernel.W(r) / wDx;
-    const double ratio2 = ratio * ratio;
-    return {(1.0 + kTensileR * ratio2 * ratio2) * gf, xSquared * gf};
-  }
-
-  void resize(Eigen::Index n) {
-    for (int d = 0; d < D; ++d) {
-      if (gradC_[d].size() != n) gradC_[d].resize(n);
-      if (shift_[d].size() != n) shift_[d].resize(n);
+  /// One pair's part of sweep 2's inward direction: W_ij grad C_j, or 0 where j adds nothing.
+  struct InwardTerms {
+    double w[D];
+  };
+  struct InwardSums {
+    std::array<double, D> inward{};
+    void add(const InwardTerms& t, const std::array<double, D>& /*x_ij*/) {
+      for (int d = 0; d < D; ++d) inward[d] += t.w[d];
     }
-    if (divR_.size() != n) divR_.resize(n);
+  };
+
+ public:
+  /// Sweep 1's pair terms and sums, for another sweep over the same pairs to add beside its own
+  /// (the velocity-gradient pass, velocity_gradient.hpp), so that the shift needs no sweep of its
+  /// own: one walk over the pairs fewer a step. The sums come out bit for bit those of sweep 1.
+  template <class Kernel>
+  struct ConcentrationRider {
+    using Sums = SweepSums;
+    ParticleShifting* shifting;
+    const Kernel* kernel;
+    double wDx;  ///< W(dx)
+    [[gnu::always_inline]] PairTerms terms(const ParticleStore<D>& s, Eigen::Index j, const std::array<double, D>& x_ij,
+                                           double r) const {
+      double xg = 0.0;
+      for (int d = 0; d < D; ++d) xg += x_ij[d] * x_ij[d];
+      const double gf = kernel->gradFactor(r) * (s.m()[j] / s.rhoPred()[j]);  // walls carry theirs in rhoPred only
+      const double ratio = kernel->W(r) / wDx;
+      const double ratio2 = ratio * ratio;
+      return {(1.0 + kTensileR * ratio2 * ratio2) * gf, xg * gf};
+    }
+    void keep(Eigen::Index i, const SweepSums& sums) const {
+      for (int d = 0; d < D; ++d) shifting->gradC_[d][i] = sums.g[d];
+      shifting->divR_[i] = sums.divR / D;
+      shifting->nearSurface_[static_cast<std::size_t>(i)] = 0;
+    }
+  };
+
+  /// The rider for a sweep over every fluid particle of `s` on the positions and pairs the next
+  /// apply() will see (the step's neighbour list): that apply then uses its sums instead of
+  /// running sweep 1. The caller must run the sweep before the next apply(), and must call
+  /// forgetSums() if the store changes in between.
+  template <class Kernel>
+  ConcentrationRider<Kernel> riderFor(const ParticleStore<D>& s, const Kernel& kernel) {
+    resize(s);
+    summed_ = true;
+    return {this, &kernel, kernel.W(dx_)};
+  }
+  /// The next apply() runs sweep 1 itself (the store was replaced, e.g. by a restore).
+  void forgetSums() { summed_ = false; }
+
+ private:
+  /// The scratch arrays for the store's fluid particles, and grad C = 0, div r = +inf for its
+  /// walls and dummies, so that sweep 2 reads a wall neighbour's entry as "not at a surface"
+  /// without a branch.
+  void resize(const ParticleStore<D>& s) {
+    const Eigen::Index n = s.nFluid, all = s.size();
+    if (divR_.size() == all && nFluid_ == n) return;
+    for (int d = 0; d < D; ++d) {
+      gradC_[d].resize(all);
+      gradC_[d].tail(all - n) = 0.0;
+      shift_[d].resize(n);
+    }
+    divR_.resize(all);
+    divR_.tail(all - n) = std::numeric_limits<double>::infinity();
     nearSurface_.resize(static_cast<std::size_t>(n));
+    nFluid_ = n;
   }
 
   double coefficient_;  ///< A
@@ -179,6 +250,8 @@ class ParticleShifting {
   std::array<Eigen::ArrayXd, D> gradC_, shift_;
   Eigen::ArrayXd divR_;
   std::vector<std::uint8_t> nearSurface_;  ///< 1: at a free surface or within the support of one
+  Eigen::Index nFluid_ = -1;               ///< the fluid count the arrays were sized for
+  bool summed_ = false;                    ///< gradC_, divR_ hold a rider's sums for the next apply
 };
 
 }  // namespace sph

@@ -72,32 +72,44 @@ inline GradientPairTerms<D, kCorrect> gradientPairTerms(const ParticleStore<D>& 
 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself; both visit
 /// the same pairs in the same order. Over the list the pair terms of each block are computed in
-/// SIMD lanes, then added in order (pair_terms_sum.hpp).
-template <int D, class Neighbours, class Kernel, class Law, class Correct = std::false_type>
+/// SIMD lanes, then added in order (pair_terms_sum.hpp). `rider`: another pass's sums over the
+/// same pairs (terms(s, j, x_ij, r), Sums, keep(i, sums)), added in the same walk, or NoRider.
+template <int D, class Neighbours, class Kernel, class Law, class Correct = std::false_type, class Rider = NoRider>
 void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
-                          const Law& law, Correct = {}) {
+                          const Law& law, Correct = {}, const Rider& rider = {}) {
   using Mat = Eigen::Matrix<double, D, D>;
   constexpr bool kCorrect = Correct::value;
+  using Own = GradientSums<D, kCorrect>;
   // A full neighbourhood has L = I (det 1); below a tenth of a half-space's det the fluid is too sparse.
   const double minDet = 0.1 / (1 << D);
+  const auto applyLaw = [&](Eigen::Index i, const Own& sums) {
+    Mat L;  // the velocity gradient, L_ab = dv_a/dx_b
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) L(a, b) = sums.k[a][b];
+    if constexpr (kCorrect) {
+      Mat M;
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) M(a, b) = sums.L[a][b];
+      if (M.determinant() > minDet) L = (L * M.inverse()).eval();
+    }
+    law.apply(s, i, L);
+  };
 #pragma omp parallel
   {
     const auto [begin, end] = sweepRange(neighbours, s, omp_get_thread_num(), omp_get_num_threads());
     for (Eigen::Index i = begin; i < end; ++i) {
-      auto sums = sumPairTerms<D, GradientSums<D, kCorrect>>(
-          s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-            return gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel);
-          });
-      Mat L;  // the velocity gradient, L_ab = dv_a/dx_b
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) L(a, b) = sums.k[a][b];
-      if constexpr (Correct::value) {
-        Mat M;
-        for (int a = 0; a < D; ++a)
-          for (int b = 0; b < D; ++b) M(a, b) = sums.L[a][b];
-        if (M.determinant() > minDet) L = (L * M.inverse()).eval();
+      if constexpr (std::is_same_v<Rider, NoRider>) {
+        applyLaw(i, sumPairTerms<D, Own>(s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+          return gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel);
+        }));
+      } else {
+        const auto both = sumPairTerms<D, SumsWithRider<Own, typename Rider::Sums>>(
+            s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+              return TermsWithRider{gradientPairTerms<D, kCorrect>(s, i, j, x_ij, r, kernel), rider.terms(s, j, x_ij, r)};
+            });
+        rider.keep(i, both.rider);
+        applyLaw(i, both.own);
       }
-      law.apply(s, i, L);
     }
   }
 }

@@ -14,7 +14,9 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/laws/newtonian.hpp"
 #include "engine/passes/particle_shifting.hpp"
+#include "engine/passes/velocity_gradient.hpp"
 #include "engine/scene_builder.hpp"
 #include "kernels/cubic_spline.hpp"
 
@@ -185,3 +187,74 @@ TEST(ParticleShifting, NeighbourListMovesAsTheCellList) {
         ASSERT_EQ(s.x()[d][i], reference.x()[d][i]) << "list " << list << ", " << threads << " threads, particle " << i;
   }
 }
+
+// The concentration gradient summed as a rider of the velocity-gradient sweep (riderFor) shifts
+// the particles bit for bit as the shift's own sweep 1 does, in 2D and 3D, with and without the
+// gradient correction, on one thread and two. The shift does use the rider's sums (densities
+// changed after the rider's sweep do not change it), and forgetSums() brings sweep 1 back.
+template <int D, class Correct>
+void riderMatchesSweep() {
+  const int side = D == 2 ? 70 : 18;  // 4900 and 5832 particles: the parallel path
+  Settings st;
+  st.numerics.spacing_m = kDx;
+  FluidBlock b;
+  b.min = {0.0, 0.0, 0.0};
+  b.max = {side * kDx, side * kDx, D == 3 ? side * kDx : 0.0};
+  b.positionJitter = 0.2;
+  st.fluids.push_back(b);
+  ParticleStore<D> start = buildScene<D>(st);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> speed(0.0, 0.5);
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) {
+    start.rho()[i] = start.rhoPred()[i] = kRho0 * (1.0 + 0.01 * speed(rng));
+    for (int d = 0; d < D; ++d) start.v()[d][i] = start.vPred()[d][i] = speed(rng);
+  }
+  start.activate(Field::Stress);
+  ASSERT_GE(start.nFluid, kMinParallelNeighbour);
+  const kernels::CubicSpline<D> kernel{1.5 * kDx};
+  const double dt = 2e-4;
+  // Sweep: sweep 1. Rider: the rider's sums. Stale: the rider's, then the densities change.
+  // Forgotten: as Stale, then forgetSums(). Denser: sweep 1 on the changed densities.
+  enum class Sums { Sweep, Rider, Stale, Forgotten, Denser };
+  auto shifted = [&](Sums how, int threads) {
+    ParticleStore<D> s = start;
+    std::array<double, D> lo, hi;
+    lo.fill(-0.01);
+    hi.fill(0.08);
+    CellList<D> cells{lo, hi, 3.0 * kDx};
+    cells.build(s);
+    NeighbourList<D> neighbours;
+    neighbours.build(s, cells);
+    ParticleShifting<D> shifting{4.0, kDx};
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    if (how == Sums::Rider || how == Sums::Stale || how == Sums::Forgotten)
+      velocityGradientPass(s, neighbours, kernel, NewtonianLaw{1.0}, Correct{}, shifting.riderFor(s, kernel));
+    if (how == Sums::Stale || how == Sums::Forgotten || how == Sums::Denser) s.rhoPred() *= 1.1;
+    if (how == Sums::Forgotten) shifting.forgetSums();
+    shifting.apply(s, neighbours, kernel, dt);
+    omp_set_num_threads(before);
+    return s;
+  };
+  const auto expectSame = [&](const ParticleStore<D>& a, const ParticleStore<D>& b, const char* what) {
+    for (Eigen::Index i = 0; i < start.nFluid; ++i)
+      for (int d = 0; d < D; ++d) ASSERT_EQ(a.x()[d][i], b.x()[d][i]) << what << ", particle " << i << " axis " << d;
+  };
+  const ParticleStore<D> reference = shifted(Sums::Sweep, 1);
+  double moved = 0.0;
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) moved = std::max(moved, std::abs(reference.x()[0][i] - start.x()[0][i]));
+  EXPECT_GT(moved, 0.05 * kDx);  // the shifts are not trivially zero
+  expectSame(shifted(Sums::Rider, 1), reference, "rider, 1 thread");
+  expectSame(shifted(Sums::Rider, 2), reference, "rider, 2 threads");
+  expectSame(shifted(Sums::Stale, 1), reference, "stale rider sums");
+  const ParticleStore<D> denser = shifted(Sums::Denser, 1);
+  expectSame(shifted(Sums::Forgotten, 1), denser, "forgotten rider sums");
+  double changed = 0.0;  // V_j = m_j / rho_j fell by 1/1.1: grad C, and the shift, with it
+  for (Eigen::Index i = 0; i < start.nFluid; ++i) changed = std::max(changed, std::abs(denser.x()[0][i] - reference.x()[0][i]));
+  EXPECT_GT(changed, 1e-3 * kDx);
+}
+
+TEST(ParticleShifting, RiderSumsMatchTheSweep2D) { riderMatchesSweep<2, std::false_type>(); }
+TEST(ParticleShifting, RiderSumsMatchTheSweep2DCorrected) { riderMatchesSweep<2, std::true_type>(); }
+TEST(ParticleShifting, RiderSumsMatchTheSweep3D) { riderMatchesSweep<3, std::false_type>(); }
+TEST(ParticleShifting, RiderSumsMatchTheSweep3DCorrected) { riderMatchesSweep<3, std::true_type>(); }
