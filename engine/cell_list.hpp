@@ -44,6 +44,13 @@ class CellList {
   template <class F>
   void forEachNeighbor(const ParticleStore<D>& s, Index i, F&& f) const;
 
+  /// As forEachNeighbor, for the fluid neighbours (j < s.nFluid) only, in the same order. A cell
+  /// holds its particles in index order (build's sort is stable), so its fluid come first and its
+  /// scan stops at its first wall or dummy particle: a wall particle's gather then skips the wall
+  /// and dummy particles around it, most of its candidates.
+  template <class F>
+  void forEachFluidNeighbor(const ParticleStore<D>& s, Index i, F&& f) const;
+
   double cutoff() const { return cutoff_; }
   bool anyPeriodic() const { return anyPeriodic_; }
   /// x_i - x_j along axis d exactly as the visitor computes it: the minimum image on a periodic
@@ -119,6 +126,45 @@ inline void CellList<D>::forEachNeighbor(const ParticleStore<D>& s, Index i, F&&
       }
       if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));
     }
+  };
+  if constexpr (D == 2) {
+    for (Index dy = -1; dy <= 1; ++dy) visitRow(c + dy * n_[0]);
+  } else {
+    for (Index dz = -1; dz <= 1; ++dz)
+      for (Index dy = -1; dy <= 1; ++dy) visitRow(c + dy * n_[0] + dz * n_[0] * n_[1]);
+  }
+}
+
+template <int D>
+template <class F>
+inline void CellList<D>::forEachFluidNeighbor(const ParticleStore<D>& s, Index i, F&& f) const {
+  const Index nFluid = s.nFluid;
+  if (anyPeriodic_) {
+    forEachNeighborPeriodic(s, i, [&](Index j, const Point& xij, double r) {
+      if (j < nFluid) f(j, xij, r);
+    });
+    return;
+  }
+  const double cut2 = cutoff_ * cutoff_;
+  const Index c = cellOfParticle_[static_cast<std::size_t>(i)];
+  Point xi;
+  for (int d = 0; d < D; ++d) xi[d] = s.x()[d][i];
+  auto visitCell = [&](Index cell) {
+    const Index end = cellStart_[static_cast<std::size_t>(cell + 1)];
+    for (Index k = cellStart_[static_cast<std::size_t>(cell)]; k < end; ++k) {
+      const Index j = sorted_[static_cast<std::size_t>(k)];
+      if (j >= nFluid) return;  // the rest of the cell is wall and dummy particles
+      Point xij;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        xij[d] = xi[d] - s.x()[d][j];
+        r2 += xij[d] * xij[d];
+      }
+      if (r2 < cut2 && j != i) f(j, xij, std::sqrt(r2));
+    }
+  };
+  auto visitRow = [&](Index rowCentre) {
+    for (Index dx = -1; dx <= 1; ++dx) visitCell(rowCentre + dx);
   };
   if constexpr (D == 2) {
     for (Index dy = -1; dy <= 1; ++dy) visitRow(c + dy * n_[0]);

@@ -34,9 +34,7 @@ WallGradientSums<D> wallGradientSums(const ParticleStore<D>& s, const CellList<D
   std::array<double, D> vWall;
   for (int a = 0; a < D; ++a) vWall[a] = wallVelocity[a][w];
   WallGradientSums<D> out;
-  const ParticleRange fluid = s.fluid();
-  cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-    if (!fluid.contains(f)) return;
+  cells.forEachFluidNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
     const double g = kernel.gradFactor(r) * s.m()[f] / s.rhoPred()[f];
     for (int a = 0; a < D; ++a) {
       out.c(a) += x_wf[a] * g;

@@ -24,15 +24,14 @@ namespace sph {
 template <int D, class Kernel>
 void wallPressurePass(ParticleStore<D>& s, const CellList<D>& cells, const WallActivity<D>& visits,
                       const Kernel& kernel, const kernels::Tait& eos, const Vec3& gravity_ms2, bool clampNegative) {
-  const ParticleRange fluid = s.fluid();
   const auto walls = visits.walls();
   const auto nVisits = static_cast<Eigen::Index>(walls.size());
 #pragma omp parallel for schedule(static) if (nVisits >= kMinParallelNeighbour)
   for (Eigen::Index k = 0; k < nVisits; ++k) {
     const Eigen::Index w = s.wallBegin() + walls[static_cast<std::size_t>(k)];
     double sumPW = 0.0, sumW = 0.0, hydro = 0.0;
-    cells.forEachNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
-      if (!fluid.contains(f)) return;  // only fluid carries information to the wall
+    // Only fluid carries information to the wall.
+    cells.forEachFluidNeighbor(s, w, [&](Eigen::Index f, const std::array<double, D>& x_wf, double r) {
       const double W = kernel.W(r);
       sumPW += s.p()[f] * W;
       sumW += W;

@@ -29,8 +29,7 @@ void wallVelocityPass(ParticleStore<D>& s, const CellList<D>& cells, const WallA
     const Eigen::Index b = s.wallBegin() + boundary[static_cast<std::size_t>(k)];
     std::array<double, D> sumVW{};
     double sumW = 0.0;
-    cells.forEachNeighbor(s, b, [&](Eigen::Index f, const std::array<double, D>&, double r) {
-      if (!fluid.contains(f)) return;
+    cells.forEachFluidNeighbor(s, b, [&](Eigen::Index f, const std::array<double, D>&, double r) {
       const double W = kernel.W(r);
       for (int d = 0; d < D; ++d) sumVW[d] += s.vPred()[d][f] * W;
       sumW += W;

@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "engine/cell_list.hpp"
@@ -189,4 +190,56 @@ TEST(CellList, PeriodicAxesFindMinimumImagePairs) {
 
 TEST(CellList, PeriodicAxisShorterThanThreeSupportsIsRefused) {
   EXPECT_THROW(CellList<2>({0, 0}, {1, 1}, 0.4, {true, false}), std::invalid_argument);
+}
+
+namespace {
+
+/// forEachFluidNeighbor visits exactly the fluid neighbours forEachNeighbor visits, in the same
+/// order and with the same x_ij and r bit for bit (the wall passes' sums depend on it), for every
+/// particle, fluid or not, of a store whose last third is wall and dummy particles mixed into the
+/// same cells; the build on two threads above kMinParallelStreaming, so its sort runs in parallel.
+template <int D>
+void expectFluidVisits(std::size_t count, double cutoff, std::array<bool, D> periodic, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, D>> pts(count);
+  for (auto& p : pts)
+    for (int d = 0; d < D; ++d) p[d] = u(rng);
+  ParticleStore<D> s;
+  const auto nFluid = static_cast<Eigen::Index>(2 * count / 3);
+  const auto nWall = static_cast<Eigen::Index>(count / 6);
+  s.resize(nFluid, nWall, static_cast<Eigen::Index>(count) - nFluid - nWall);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int d = 0; d < D; ++d) s.x()[d][static_cast<Eigen::Index>(i)] = pts[i][d];
+  std::array<double, D> lo{}, hi{};
+  for (int d = 0; d < D; ++d) hi[d] = 1.0;
+  CellList<D> cells(lo, hi, cutoff, periodic);
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  cells.build(s);
+  omp_set_num_threads(before);
+  using Visit = std::tuple<Eigen::Index, std::array<double, D>, double>;
+  std::size_t fluidVisits = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    std::vector<Visit> all, fluid;
+    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x, double r) {
+      if (j < s.nFluid) all.emplace_back(j, x, r);
+    });
+    cells.forEachFluidNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x, double r) {
+      fluid.emplace_back(j, x, r);
+    });
+    ASSERT_EQ(fluid, all) << "particle " << i;
+    fluidVisits += fluid.size();
+  }
+  EXPECT_GT(fluidVisits, count);  // the visits are not trivially empty
+}
+
+}  // namespace
+
+TEST(CellList, FluidNeighboursAreTheFilteredNeighbours) {
+  ASSERT_GE(120000, kMinParallelStreaming);
+  expectFluidVisits<2>(120000, 0.006, {false, false}, 12);
+  expectFluidVisits<3>(120000, 0.04, {false, false, false}, 13);
+  expectFluidVisits<2>(3000, 0.07, {true, false}, 14);
+  expectFluidVisits<3>(3000, 0.15, {true, false, true}, 15);
 }
