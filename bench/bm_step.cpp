@@ -59,8 +59,7 @@ void runSteps(benchmark::State& state, const Settings& st, int threads) {
     state.counters["s_" + sim.step()[k].name] = benchmark::Counter((sim.step()[k].seconds - before[k]) / steps);
   state.counters["list_builds_per_step"] = static_cast<double>(sim.neighbourBuilds() - buildsBefore) / steps;
   state.counters["bytes_per_particle"] =
-      static_cast<double>(sim.store().bytesAllocated() + sim.neighbourBytes() + sim.wallActivity().bytesAllocated()) /
-      static_cast<double>(sim.store().size());
+      static_cast<double>(sim.bytesAllocated()) / static_cast<double>(sim.store().size());
 }
 
 /// The drop; `edit` switches terms off in the settings before the scheme is chosen.

@@ -89,6 +89,13 @@ class Simulation {
     if (listCells_) bytes += 2 * sizeof(std::int32_t) * static_cast<std::size_t>(store_.size());
     return bytes;
   }
+  /// Bytes the simulation keeps from step to step: the store, the cell list's two indices per
+  /// particle (its cell starts are per cell, not counted), the neighbour list, the wall activity
+  /// and the shift's scratch arrays.
+  std::size_t bytesAllocated() const {
+    return store_.bytesAllocated() + 2 * sizeof(std::int32_t) * static_cast<std::size_t>(store_.size()) +
+           neighbourBytes() + wallActivity_.bytesAllocated() + (shifting_ ? shifting_->bytesAllocated() : 0);
+  }
   /// The neighbour grid as last built (on the current positions, in the store's order).
   const CellList<D>& cells() const { return *cells_; }
   /// The wall and dummy particles the wall passes visit this step.

@@ -226,6 +226,12 @@ class ParticleShifting {
   }
   /// The next apply() runs sweep 1 itself (the store was replaced, e.g. by a restore).
   void forgetSums() { summed_ = false; }
+  /// Bytes its scratch arrays hold (kept from step to step).
+  std::size_t bytesAllocated() const {
+    std::size_t bytes = static_cast<std::size_t>(divR_.size()) * sizeof(double) + nearSurface_.size();
+    for (int d = 0; d < D; ++d) bytes += static_cast<std::size_t>(gradC_[d].size() + shift_[d].size()) * sizeof(double);
+    return bytes;
+  }
 
  private:
   /// The scratch arrays for the store's fluid particles, and grad C = 0, div r = +inf for its

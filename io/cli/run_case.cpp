@@ -29,11 +29,7 @@ namespace {
 
 template <int D>
 std::size_t bytesPerParticle(const Simulation<D>& sim) {
-  const auto& s = sim.store();
-  // Cell list: cell index + sorted index per particle (the cell starts are per cell, not counted).
-  const std::size_t cellList = 2 * sizeof(std::int32_t) * static_cast<std::size_t>(s.size());
-  return (s.bytesAllocated() + cellList + sim.neighbourBytes() + sim.wallActivity().bytesAllocated()) /
-         static_cast<std::size_t>(std::max<Eigen::Index>(s.size(), 1));
+  return sim.bytesAllocated() / static_cast<std::size_t>(std::max<Eigen::Index>(sim.store().size(), 1));
 }
 
 template <int D>
