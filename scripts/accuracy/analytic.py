@@ -263,6 +263,12 @@ def drop_width():
     return np.array(T), np.array(W)
 
 
+def drop_width_oldroyd_b():
+    """(T, W/D) of the planar Oldroyd-B drop's VOF reference (Wi = 1, beta = 0.1), finest level."""
+    rows = read_table("drop_width_2d_oldroydB_Wi1_vof.csv")
+    return np.array([float(r["T"]) for r in rows]), np.array([float(r["W_over_D_L9"]) for r in rows])
+
+
 def drop_width_3d():
     """(T, W/D, H/D) of the axisymmetric (sphere) VOF reference, finest grid level."""
     rows = read_table("drop_diameter_axisym_newtonian_vof.csv")

@@ -239,6 +239,47 @@ def drop_impact(run_dir):
     }
 
 
+# The visco-elastic drop's peak is sought before, its recoil minimum after, the time half-way
+# between the reference's (2.25 and 4.20).
+OLDROYD_B_DROP_SPLIT_T = 3.2
+
+
+def drop_impact_oldroydb(run_dir):
+    """W/D of the planar Oldroyd-B drop against its VOF reference: the RMS over T in [1, 6] (as the
+    Newtonian drop's), the peak (its value and time) and the recoil minimum, each as an error."""
+    ts = timeseries(run_dir)
+    T, W = ts["T"], ts["width_over_length"]
+    Tr, Wr = analytic.drop_width_oldroyd_b()
+    end = min(6.0, T[-1])
+    sel = (Tr >= 1.0) & (Tr <= end + 1e-9)
+    rel = (np.interp(Tr[sel], T, W) - Wr[sel]) / Wr[sel]
+    out = {"width_rms": float(math.sqrt(np.mean(rel**2))), "T_end": float(T[-1])}
+
+    def extreme(lo, hi, pick):
+        """(T, W) of the maximum (pick = argmax) or minimum of a curve over [lo, hi]."""
+        def at(t, w):
+            m = (t >= lo) & (t <= hi + 1e-9)
+            k = int(pick(w[m]))
+            return t[m][k], w[m][k]
+        return at(T, W), at(Tr, Wr)
+
+    if end >= OLDROYD_B_DROP_SPLIT_T:
+        (tp, wp), (tpr, wpr) = extreme(1.0, OLDROYD_B_DROP_SPLIT_T, np.argmax)
+        out.update(peak=float(wp), T_peak=float(tp), peak_error=float(abs(wp - wpr) / wpr),
+                   T_peak_error=float(abs(tp - tpr)))
+    if end >= 6.0 - 1e-9:
+        (tm, wm), (tmr, wmr) = extreme(OLDROYD_B_DROP_SPLIT_T, 6.0, np.argmin)
+        out.update(recoil=float(wm), T_recoil=float(tm), recoil_error=float(abs(wm - wmr) / wmr))
+        if "peak" in out:
+            # How far the drop draws back from its peak: 0 for a Newtonian drop (its W/D only grows),
+            # 0.28 for the reference.
+            out["recoil_depth"] = float((out["peak"] - wm) / out["peak"])
+    for t in (1.8, 2.25, 3.0, 4.2, 6.0):
+        if t <= T[-1] + 1e-9:
+            out[f"W_T{t:g}"] = float(np.interp(t, T, W))
+    return out
+
+
 # The 3D drop is compared from T = 1.5: the VOF drop touches the wall at T = 1.34 and the SPH
 # height is the drop's extent (not its top above the wall) before contact.
 DROP_3D_FROM_T = 1.5
@@ -401,6 +442,7 @@ CASES = {
     "dam_break": dam_break,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
+    "drop_impact_oldroydb": drop_impact_oldroydb,
     "gravity_current": gravity_current,
 }
 
