@@ -1,9 +1,10 @@
 // BM_Step: one whole time step, on the drop-impact scene with each term switched off in turn
-// (issue: skip what a scene doesn't need), on the elliptical drop (no walls, no gravity, no
-// viscosity) at the same particle count, and on a 2D dam break of 1e4, 1e5 and 1e6 fluid
-// particles (the same scheme as the drop; bench_scenes.hpp) for the scaling with N, and on the 3D drop
-// (cases/drop_impact_3d.toml). Items = particles advanced (fluid, wall and dummy); the counter
-// fluid_particle_steps_per_second counts the fluid alone, which a large plate does not inflate.
+// (issue: skip what a scene doesn't need) and as an Oldroyd-B fluid, on the elliptical drop (no
+// walls, no gravity, no viscosity) at the same particle count, on a 2D dam break of 1e4, 1e5 and
+// 1e6 fluid particles (the same scheme as the drop; bench_scenes.hpp) for the scaling with N, and
+// on the 3D drop (cases/drop_impact_3d.toml). Items = particles advanced (fluid, wall and dummy);
+// the counter fluid_particle_steps_per_second counts the fluid alone, which a large plate does not
+// inflate.
 // Per-pass seconds per step are reported as counters so the table can set "term off" savings
 // against the term's own cost.
 #include <benchmark/benchmark.h>
@@ -75,6 +76,15 @@ void BM_Step_DamBreak2D(benchmark::State& state) {
 }
 
 void BM_Step_Drop(benchmark::State& s) { runSteps(s, [](Settings&) {}); }
+/// The same drop as an Oldroyd-B fluid of the same total viscosity (cases/drop_impact_oldroydb.toml:
+/// eta_s = 0.4, eta_p = 3.6 Pa s, lambda = 0.02 s): the polymer stress's cost beside BM_Step_Drop.
+void BM_Step_DropOldroydB(benchmark::State& s) {
+  runSteps(s, [](Settings& st) {
+    st.physics.viscosity_Pas = 0.4;
+    st.physics.polymerViscosity_Pas = 3.6;
+    st.physics.relaxationTime_s = 0.02;
+  });
+}
 /// The 3D drop (cases/drop_impact_3d.toml, D/25: 8217 fluid, 4096 wall, 14700 dummy particles)
 /// lowered as the 2D one is, its lowest particles 1.5 dx above the wall.
 void BM_Step_Drop3D(benchmark::State& s) {
@@ -132,6 +142,7 @@ void threads(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_Step_Drop)->Apply(threads);
+BENCHMARK(BM_Step_DropOldroydB)->Apply(threads);
 BENCHMARK(BM_Step_Drop3D)->Apply(threads);
 BENCHMARK(BM_Step_Drop_Skin)
     ->ArgNames({"skin_tenths_dx", "threads"})
