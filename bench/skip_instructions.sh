@@ -10,6 +10,9 @@ command -v valgrind >/dev/null || apt-get -o DPkg::Lock::Timeout=600 install -y 
 # valgrind 3.19 cannot run AVX-512, so this uses a generic x86-64 build of its own.
 cmake -S . -B build-generic -DCMAKE_BUILD_TYPE=Release -DSPH_NATIVE=OFF > /dev/null
 cmake --build build-generic -j"$(nproc)" --target sph > /dev/null
+# Chosen here, so that sph does not re-execute itself to set its spin count (io/cli/omp_waiting.cpp):
+# valgrind cannot follow that exec ("You cannot run ... directly"). One thread never waits.
+export OMP_WAIT_POLICY=passive
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # The drop lowered onto the wall, so every pass has work, at the paper's spacing.
