@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bench/same_output.sh OLD_SPH NEW_SPH [OUT]: a refactor changes no result. Runs the same set of
 # cases with two sph binaries (drop; drop with shifting + density diffusion + slip + gradient
-# correction; Taylor-Green with transport velocity; dam break; Poiseuille; the 3D drop started 2 dx
+# correction; Taylor-Green with transport velocity; dam break; Poiseuille; the Oldroyd-B channel;
+# the Oldroyd-B drop lowered onto the wall; the 3D drop started 2 dx
 # above the wall, so that it spreads within the run; each on 1 and 2 threads, a few hundred to 3000
 # steps) and compares timeseries.csv, every frame and the .pvd byte for byte.
 # Prints each file that differs and the count; exit 1 if any differs. ~3 minutes per binary.
@@ -21,6 +22,10 @@ run_set() {  # binary folder
     "$bin" run cases/taylor_green.toml --threads $t --quiet --force --max-steps 300 --out "$dir/taylor_green_t$t" > /dev/null
     "$bin" run cases/dam_break.toml --threads $t --quiet --force --max-steps 500 --out "$dir/dam_break_t$t" > /dev/null
     "$bin" run cases/poiseuille.toml --threads $t --quiet --force --max-steps 500 --out "$dir/poiseuille_t$t" > /dev/null
+    "$bin" run cases/oldroyd_b_poiseuille.toml --threads $t --quiet --force --max-steps 1000 --set output.interval=0.005 \
+      --out "$dir/oldroyd_b_channel_t$t" > /dev/null
+    "$bin" run cases/drop_impact_oldroydb.toml --threads $t --quiet --force --max-steps 1500 --set output.interval=0.001 \
+      --set 'fluid.0.centre=[0.0,0.0106]' --out "$dir/oldroyd_b_drop_t$t" > /dev/null
     "$bin" run cases/drop_impact_3d.toml --threads $t --quiet --force --set time.end=0.004 --set output.interval=0.001 \
       --set 'fluid.0.centre=[0.0,0.0,0.0116]' --out "$dir/drop_3d_t$t" > /dev/null
   done

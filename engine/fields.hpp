@@ -30,7 +30,7 @@ enum class Role : std::uint8_t { Drifted, Evolved, Rate, Predicted, Derived, Con
 enum class Field : int {
   Position, Velocity, VelocityPred, Acceleration, Pressure, Density, DensityPred, DensityRate, Mass,
   Energy, EnergyRate, Stress, NoSlipVelocity, TransportAcceleration, TransportShift,
-  PolymerStress, PolymerStressPred, PolymerStressRate, Count
+  PolymerStress, PolymerStressPred, PolymerStressRate, ArtificialStress, Count
 };
 inline constexpr int kFieldCount = static_cast<int>(Field::Count);
 /// The most components a field has (the 3D symmetric tensor).
@@ -72,6 +72,7 @@ inline constexpr std::array<FieldInfo, kFieldCount> kFields = {{
     {Field::PolymerStress,        "polymer_stress",         Shape::SymTensor, Role::Evolved,   true,  true,  true,  "Pa", Field::PolymerStressRate, Field::PolymerStressPred, true},
     {Field::PolymerStressPred,    "polymer_stress_pred",    Shape::SymTensor, Role::Predicted, true,  false, true,  "Pa"},
     {Field::PolymerStressRate,    "polymer_stress_rate",    Shape::SymTensor, Role::Rate,      true,  false, true,  "Pa/s"},
+    {Field::ArtificialStress,     "artificial_stress",      Shape::SymTensor, Role::Derived,   true,  false, true,  "Pa m^6/kg^2"},
 }};
 
 constexpr const FieldInfo& fieldInfo(Field f) { return kFields[static_cast<int>(f)]; }

@@ -19,6 +19,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   s.gradientCorrection = s.stress && settings.numerics.gradientCorrection;
   s.densityDiffusion = settings.physics.densityDiffusion > 0.0;
   s.particleShifting = settings.numerics.particleShifting > 0.0;
+  s.artificialStress = s.stress && settings.numerics.artificialStress > 0.0;
   s.transportVelocity = settings.numerics.transportVelocity;
   s.wallSlip = s.walls && s.stress && settings.physics.slipLength_m > 0.0;
   return s;

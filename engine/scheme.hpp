@@ -22,6 +22,7 @@ struct Scheme {
   bool gradientCorrection = false;   ///< renormalised velocity gradient (with stress only)
   bool densityDiffusion = false;     ///< delta-SPH term in continuity (delta > 0)
   bool particleShifting = false;     ///< shifting pass at the start of each step (A > 0)
+  bool artificialStress = false;     ///< artificial-stress pass and its hydro term (epsilon > 0, with stress)
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
 

@@ -47,6 +47,7 @@ struct NumericsSettings {
   double smoothingRatio = 1.3;                ///< h / dx
   bool gradientCorrection = false;  ///< renormalised velocity gradient (Bonet & Lok), off = the paper's
   double particleShifting = 0.0;    ///< A of particle shifting (passes/particle_shifting.hpp); 0 = off, the paper's
+  double artificialStress = 0.0;    ///< epsilon of Monaghan's artificial stress (passes/artificial_stress.hpp); 0 = off
   /// Transport-velocity formulation (Adami, Hu & Adams 2013): particles drift with v + dv, where dv
   /// comes from a background pressure, and momentum and continuity get the terms this implies.
   /// Off = the paper's method (particles drift with v). Internal flows only: no free surface.

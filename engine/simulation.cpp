@@ -9,6 +9,7 @@
 
 #include "engine/laws/newtonian.hpp"
 #include "engine/laws/oldroyd_b.hpp"
+#include "engine/passes/artificial_stress.hpp"
 #include "engine/passes/equation_of_state.hpp"
 #include "engine/passes/hydro.hpp"
 #include "engine/passes/transport_stress.hpp"
@@ -158,6 +159,10 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
                                        sc.particleShifting ? "concentration_gradient" : "", law.writes()},
       {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, wallActivity_, kernel, law); },
        "", law.writes()},
+      // On the stress the momentum equation sees: the law's (fluid, walls, dummies) and the pressure.
+      {"artificial_stress", sc.artificialStress, true,
+       [this](double) { artificialStressPass(store_, wallActivity_, settings_.numerics.artificialStress); }, "",
+       {Field::ArtificialStress}},
       {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, wallActivity_, kernel); },
        "", {Field::NoSlipVelocity}},
       {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
@@ -187,6 +192,13 @@ std::variant<Off, On> term(bool used, On on, Off off = {}) {
 /// The divergence of the deviatoric stress in the momentum equation (the velocity-gradient pass
 /// and the law compute tau); a viscous form beside the Laplacian one.
 struct StressDivergence {};
+/// The same with Monaghan's artificial stress in the pair term (passes/artificial_stress.hpp): a
+/// fourth viscous form rather than a term of its own, so that it adds the stress form's sweeps
+/// once more, not the whole product of the sweep's terms again.
+template <class Kernel>
+struct StressDivergenceWithArtificialStress {
+  ArtificialStressWeight<Kernel> weight;
+};
 
 }  // namespace
 
@@ -200,10 +212,13 @@ std::pair<std::function<void(double)>, std::string> Simulation<D>::hydroSweep(co
   // this scheme's, once. A new term is one more line here and one more parameter below.
   const auto artificial = term<kernels::NoArtificialViscosity>(
       sc.artificialViscosity, kernels::MonaghanViscosity{ph.avAlpha, ph.avBeta, ph.soundSpeed_ms, h_});
-  const std::variant<kernels::NoLaplacianViscosity, kernels::LaplacianViscosity, StressDivergence> viscous =
-      sc.stress ? decltype(viscous){StressDivergence{}}
-      : sc.laplacianViscosity ? decltype(viscous){kernels::LaplacianViscosity{ph.viscosity_Pas, h_}}
-                              : decltype(viscous){kernels::NoLaplacianViscosity{}};
+  using WithArtificialStress = StressDivergenceWithArtificialStress<Kernel>;
+  const std::variant<kernels::NoLaplacianViscosity, kernels::LaplacianViscosity, StressDivergence, WithArtificialStress>
+      viscous = sc.artificialStress
+                    ? decltype(viscous){WithArtificialStress{{kernel, settings_.numerics.spacing_m}}}
+                : sc.stress ? decltype(viscous){StressDivergence{}}
+                : sc.laplacianViscosity ? decltype(viscous){kernels::LaplacianViscosity{ph.viscosity_Pas, h_}}
+                                        : decltype(viscous){kernels::NoLaplacianViscosity{}};
   const auto diffusion = term<kernels::NoDensityDiffusion>(
       sc.densityDiffusion,
       kernels::DeltaSphDensityDiffusion(ph.densityDiffusion, h_, ph.soundSpeed_ms, ph.density_kgm3));
@@ -213,15 +228,21 @@ std::pair<std::function<void(double)>, std::string> Simulation<D>::hydroSweep(co
   auto sweep = std::visit(
       [this, kernel](const auto& visc, const auto& viscousForm, const auto& diffusion, auto gravity, auto energy) {
         using Viscous = std::decay_t<decltype(viscousForm)>;
-        constexpr bool kStress = std::is_same_v<Viscous, StressDivergence>;
+        constexpr bool kArtificialStress = std::is_same_v<Viscous, WithArtificialStress>;
+        constexpr bool kStress = std::is_same_v<Viscous, StressDivergence> || kArtificialStress;
         using Laplacian = std::conditional_t<kStress, kernels::NoLaplacianViscosity, Viscous>;
+        using Artificial = std::conditional_t<kArtificialStress, ArtificialStressWeight<Kernel>, NoArtificialStress>;
         using Terms = HydroTerms<kStress, decltype(gravity)::value, decltype(energy)::value>;
         Laplacian laplacian{};
         if constexpr (!kStress) laplacian = viscousForm;
-        return std::function<void(double)>([this, kernel, visc, laplacian, diffusion](double) {
+        Artificial artificial = [&] {
+          if constexpr (kArtificialStress) return viscousForm.weight;
+          else return NoArtificialStress{};
+        }();
+        return std::function<void(double)>([this, kernel, visc, laplacian, diffusion, artificial](double) {
           const Vec3& g = settings_.physics.gravity_ms2;
           if constexpr (kStress)  // the neighbour list is built for the velocity gradient: reuse it
-            hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g, diffusion);
+            hydroPass<D, Terms>(store_, neighbours_, kernel, visc, laplacian, g, diffusion, artificial);
           else
             hydroPass<D, Terms>(store_, *cells_, kernel, visc, laplacian, g, diffusion);
         });
@@ -231,6 +252,7 @@ std::pair<std::function<void(double)>, std::string> Simulation<D>::hydroSweep(co
   // One sweep computes continuity, momentum and energy; its label lists the terms.
   std::string terms = sc.densityDiffusion ? "continuity+density_diffusion+pressure" : "continuity+pressure";
   if (sc.stress) terms += "+stress";
+  if (sc.artificialStress) terms += "+artificial_stress";
   if (sc.laplacianViscosity) terms += "+laplacian_viscosity";
   if (sc.artificialViscosity) terms += "+artificial_viscosity";
   if (sc.gravity) terms += "+gravity";

@@ -202,6 +202,10 @@ class CaseValidator {
     n.gradientCorrection = r.boolean("gradient_correction").value_or(false);
     n.particleShifting =
         r.number("particle_shifting", "", Need::Optional, inClosedRange(0.0, 10.0)).value_or(0.0);
+    // Gray, Monaghan & Swift use 0.2-0.3; above 1 the repulsion outweighs the stress it answers.
+    n.artificialStress = r.number("artificial_stress", "", Need::Optional, inClosedRange(0.0, 1.0)).value_or(0.0);
+    if (n.artificialStress > 0.0 && settings().physics.viscousForm != ViscousForm::StressTensor)
+      r.fail("artificial_stress", "", "needs physics.viscous_form = \"stress_tensor\" (it acts in the stress form's pair term)");
     n.transportVelocity = r.boolean("transport_velocity").value_or(false);
     n.transportBackgroundPressure_Pa =
         r.number("transport_background_pressure", "Pa", Need::Optional, kPositive);

@@ -12,7 +12,8 @@
 /// part with their own (zero) velocity in continuity. Gravity, energy, stress and the viscosity
 /// policies are compile-time: a term a scene does not use is not in its loop.
 /// Optionally a density diffusion term in continuity (kernels/density_diffusion.hpp).
-/// Reads x, vPred, rhoPred, p, m, tau; writes drhodt, dvdt, dedt (fluid range).
+/// Optionally the artificial stress in momentum (passes/artificial_stress.hpp; with the stress form).
+/// Reads x, vPred, rhoPred, p, m, tau (and R); writes drhodt, dvdt, dedt (fluid range).
 #include <omp.h>
 
 #include <type_traits>
@@ -48,16 +49,19 @@ struct HydroPairTerms {
   std::array<double, D> work{};   ///< v_ij^d F_ij^d, added one axis after the other (energy)
 };
 
-template <int D, class Terms, class Kernel, class Viscosity, class Laplacian, class Diffusion>
+template <int D, class Terms, class Kernel, class Viscosity, class Laplacian, class Diffusion,
+          class Artificial = NoArtificialStress>
 inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSide<D>& si, Eigen::Index i,
                                         Eigen::Index j, const std::array<double, D>& x_ij, double r,
                                         const Kernel& kernel, const Viscosity& visc, const Laplacian& laplacian,
-                                        const Vec3& gravity_ms2, const Diffusion& diffusion) {
+                                        const Vec3& gravity_ms2, const Diffusion& diffusion,
+                                        const Artificial& artificial = {}) {
   HydroPairTerms<D> t;
   const double gf = kernel.gradFactor(r);
   if constexpr (Terms::momentum || Terms::energy) {
     std::array<double, D> v_ij;
-    const std::array<double, D> F = pairForce<D, Terms::stress>(s, si, i, j, x_ij, gf, visc, v_ij, laplacian);
+    const std::array<double, D> F = pairForce<D, Terms::stress, Viscosity, Laplacian, Artificial::enabled>(
+        s, si, i, j, x_ij, gf, visc, v_ij, laplacian, Artificial::enabled ? artificial(r) : 0.0);
     for (int d = 0; d < D; ++d) t.force[d] = F[d];  // per element: the vectoriser takes no aggregate copies
     if constexpr (Terms::continuity) {
       double vx = 0.0;
@@ -106,14 +110,16 @@ struct HydroSums {
 /// Over a NeighbourList the pair terms are computed in SIMD lanes, then added in pair order
 /// (pair_terms_sum.hpp), so the result is the visitor's.
 template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian,
-          class Diffusion = kernels::NoDensityDiffusion>
+          class Diffusion = kernels::NoDensityDiffusion, class Artificial = NoArtificialStress>
 inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const Viscosity& visc, const Laplacian& laplacian,
-                          const Vec3& gravity_ms2, Eigen::Index i, const Diffusion& diffusion = {}) {
+                          const Vec3& gravity_ms2, Eigen::Index i, const Diffusion& diffusion = {},
+                          const Artificial& artificial = {}) {
   const PairSide<D> si = loadSide(s, i);
   auto sums = sumPairTerms<D, HydroSums<D, Terms, Diffusion>>(
       s, neighbours, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-        return hydroPairTerms<D, Terms>(s, si, i, j, x_ij, r, kernel, visc, laplacian, gravity_ms2, diffusion);
+        return hydroPairTerms<D, Terms>(s, si, i, j, x_ij, r, kernel, visc, laplacian, gravity_ms2, diffusion,
+                                        artificial);
       });
   if constexpr (Terms::momentum) {
     for (int d = 0; d < D; ++d) {
@@ -127,10 +133,10 @@ inline void hydroParticle(ParticleStore<D>& s, const Neighbours& neighbours, con
 
 /// `neighbours`: the step's NeighbourList (neighbour_list.hpp) or the CellList itself.
 template <int D, class Terms, class Neighbours, class Kernel, class Viscosity, class Laplacian,
-          class Diffusion = kernels::NoDensityDiffusion>
+          class Diffusion = kernels::NoDensityDiffusion, class Artificial = NoArtificialStress>
 void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                const Viscosity& visc, const Laplacian& laplacian, const Vec3& gravity_ms2,
-               const Diffusion& diffusion = {}) {
+               const Diffusion& diffusion = {}, const Artificial& artificial = {}) {
   // One contiguous block of particles per thread (its writes in its own cache lines), split by
   // pair count (NeighbourList::threadRange); a dynamic schedule was no faster
   // (bench/results/performance.md, "Measurements behind engine/passes").
@@ -138,7 +144,7 @@ void hydroPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& 
   {
     const auto [begin, end] = sweepRange(neighbours, s, omp_get_thread_num(), omp_get_num_threads());
     for (Eigen::Index i = begin; i < end; ++i)
-      hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i, diffusion);
+      hydroParticle<D, Terms>(s, neighbours, kernel, visc, laplacian, gravity_ms2, i, diffusion, artificial);
   }
 }
 

@@ -382,6 +382,15 @@ TEST(CaseFileErrors, OutOfRangeValue) {
   EXPECT_TRUE(hasProblem(dim, {"case.dimension = 4: must be 2 or 3"}));
   const auto shift = errorOf(edited(kDrop, "smoothing_ratio = 1.3", "particle_shifting = -1.0"));
   EXPECT_TRUE(hasProblem(shift, {"numerics.particle_shifting = -1.0: must be in [0.0, 10.0]"}));
+  const auto stress = errorOf(edited(kDrop, "smoothing_ratio = 1.3", "artificial_stress = 1.5"));
+  EXPECT_TRUE(hasProblem(stress, {"numerics.artificial_stress = 1.5: must be in [0.0, 1.0]"}));
+}
+
+TEST(CaseFileErrors, ArtificialStressNeedsTheStressForm) {
+  const std::string withStress = edited(kDrop, "smoothing_ratio = 1.3", "artificial_stress = 0.2");
+  EXPECT_EQ(parseCase(withStress, "drop.toml").settings.numerics.artificialStress, 0.2);
+  const auto laplacian = errorOf(edited(withStress, "viscosity = 4.0", "viscosity = 4.0\nviscous_form = \"laplacian\""));
+  EXPECT_TRUE(hasProblem(laplacian, {"numerics.artificial_stress = 0.2", "needs physics.viscous_form = \"stress_tensor\""}));
 }
 
 TEST(CaseFileErrors, BadDt) {
