@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "engine/diagnostics.hpp"
+#include "engine/laws/oldroyd_b.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
@@ -71,6 +72,12 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
                ph.polymerViscosity_Pas, ph.relaxationTime_s,
                ph.viscosity_Pas / (ph.viscosity_Pas + ph.polymerViscosity_Pas),
                ph.relaxationTime_s / c.referenceTime_s, elasticWaveSpeed(ph));
+    if (const double wi = ph.relaxationTime_s / c.referenceTime_s; wi > kStressFormStableWeissenberg)
+      fmt::print(stderr,
+                 "warning: Wi = {:.4g} is above {}, the largest Weissenberg number at which the stability map ran "
+                 "the visco-elastic drop to its end with the plain stress form (bench/results/stability_weissenberg.md): "
+                 "the particle arrangement may break up (the tensile instability)\n",
+                 wi, kStressFormStableWeissenberg);
   }
   fmt::print(out, "  time-step limits: {}\n", lim.describe());
   fmt::print(out, "  dt = {:.4g} s ({}), end = {} s: about {} steps\n", dt,

@@ -39,4 +39,10 @@ grep -q "exceeds the stability limit" "$out/log4" || fail "unstable dt: no reaso
 [ ! -e "$out/unstable/timeseries.csv" ] || fail "unstable dt: output written"
 "$sph" info "$src/cases/drop_impact.toml" > "$out/info" || fail "info failed"
 grep -q "7957 fluid" "$out/info" || fail "info: the paper case should have 7957 fluid particles"
+# A Weissenberg number above the stability map's range is warned of, naming the limit; one within it is not.
+"$sph" info "$src/cases/drop_impact_oldroydb.toml" > "$out/info_wi1" 2> "$out/info_wi1.err" || fail "info (Wi = 1) failed"
+grep -q "warning: Wi = 1 is above 0.1" "$out/info_wi1.err" || fail "info: no warning for Wi = 1"
+"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set physics.relaxation_time=0.002 > "$out/info_wi01" \
+  2> "$out/info_wi01.err" || fail "info (Wi = 0.1) failed"
+! grep -q "warning" "$out/info_wi01.err" || fail "info: a warning for Wi = 0.1, within the map's range"
 echo "end_to_end: OK"
