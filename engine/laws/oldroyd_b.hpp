@@ -23,7 +23,7 @@
 namespace sph {
 
 /// The largest Weissenberg number (lambda over the case's reference time) up to which the stability
-/// map's visco-elastic drop ran to its end at every Wi it tried with this form
+/// map's planar visco-elastic drop ran to its end at every Wi it tried with this form
 /// (bench/results/stability_weissenberg.md); above it `sph` warns.
 inline constexpr double kStressFormStableWeissenberg = 0.1;
 

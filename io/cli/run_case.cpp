@@ -75,7 +75,7 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
     if (const double wi = ph.relaxationTime_s / c.referenceTime_s; wi > kStressFormStableWeissenberg)
       fmt::print(stderr,
                  "warning: Wi = {:.4g} is above {}, the largest Weissenberg number at which the stability map ran "
-                 "the visco-elastic drop to its end with the plain stress form (bench/results/stability_weissenberg.md): "
+                 "the planar visco-elastic drop to its end with the plain stress form (bench/results/stability_weissenberg.md): "
                  "the particle arrangement may break up (the tensile instability)\n",
                  wi, kStressFormStableWeissenberg);
   }

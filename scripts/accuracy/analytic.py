@@ -269,6 +269,12 @@ def drop_width_oldroyd_b():
     return np.array([float(r["T"]) for r in rows]), np.array([float(r["W_over_D_L9"]) for r in rows])
 
 
+def drop_diameter_3d_oldroyd_b():
+    """(T, spread diameter / D) of Figueiredo et al. 2016's axisymmetric Oldroyd-B drop (Wi = 1)."""
+    rows = read_table("figueiredo2016_axisym_oldroydB_drop_diameter.csv")
+    return np.array([float(r["t_nd"]) for r in rows]), np.array([float(r["Dspread_nd"]) for r in rows])
+
+
 def drop_width_3d():
     """(T, W/D, H/D) of the axisymmetric (sphere) VOF reference, finest grid level."""
     rows = read_table("drop_diameter_axisym_newtonian_vof.csv")

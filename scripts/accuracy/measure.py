@@ -247,10 +247,29 @@ OLDROYD_B_DROP_SPLIT_T = 3.2
 def drop_impact_oldroydb(run_dir):
     """W/D of the planar Oldroyd-B drop against its VOF reference: the RMS over T in [1, 6] (as the
     Newtonian drop's), the peak (its value and time) and the recoil minimum, each as an error."""
+    return _visco_elastic_drop(run_dir, analytic.drop_width_oldroyd_b(), OLDROYD_B_DROP_SPLIT_T, 6.0)
+
+
+# The sphere's (Figueiredo et al. 2016): peak 1.71 near T = 2.1, recoil 1.45 near T = 3.3; the
+# reference ends at T = 4.94.
+OLDROYD_B_SPHERE_SPLIT_T = 2.7
+OLDROYD_B_SPHERE_END_T = 4.9
+
+
+def drop_impact_3d_oldroydb(run_dir):
+    """The sphere's spread diameter against Figueiredo et al.'s axisymmetric Oldroyd-B drop: as
+    drop_impact_oldroydb, over T in [1, 4.9]."""
+    return _visco_elastic_drop(run_dir, analytic.drop_diameter_3d_oldroyd_b(), OLDROYD_B_SPHERE_SPLIT_T,
+                               OLDROYD_B_SPHERE_END_T)
+
+
+def _visco_elastic_drop(run_dir, reference, split_T, end_T):
+    """W/D against a reference curve (Tr, Wr): the RMS over T in [1, end_T], the peak over
+    [1, split_T] and the recoil minimum over [split_T, end_T]."""
     ts = timeseries(run_dir)
     T, W = ts["T"], ts["width_over_length"]
-    Tr, Wr = analytic.drop_width_oldroyd_b()
-    end = min(6.0, T[-1])
+    Tr, Wr = reference
+    end = min(end_T, T[-1])
     sel = (Tr >= 1.0) & (Tr <= end + 1e-9)
     rel = (np.interp(Tr[sel], T, W) - Wr[sel]) / Wr[sel]
     out = {"width_rms": float(math.sqrt(np.mean(rel**2))), "T_end": float(T[-1])}
@@ -263,18 +282,18 @@ def drop_impact_oldroydb(run_dir):
             return t[m][k], w[m][k]
         return at(T, W), at(Tr, Wr)
 
-    if end >= OLDROYD_B_DROP_SPLIT_T:
-        (tp, wp), (tpr, wpr) = extreme(1.0, OLDROYD_B_DROP_SPLIT_T, np.argmax)
+    if end >= split_T:
+        (tp, wp), (tpr, wpr) = extreme(1.0, split_T, np.argmax)
         out.update(peak=float(wp), T_peak=float(tp), peak_error=float(abs(wp - wpr) / wpr),
                    T_peak_error=float(abs(tp - tpr)))
-    if end >= 6.0 - 1e-9:
-        (tm, wm), (tmr, wmr) = extreme(OLDROYD_B_DROP_SPLIT_T, 6.0, np.argmin)
+    if end >= end_T - 1e-9:
+        (tm, wm), (tmr, wmr) = extreme(split_T, end_T, np.argmin)
         out.update(recoil=float(wm), T_recoil=float(tm), recoil_error=float(abs(wm - wmr) / wmr))
         if "peak" in out:
             # How far the drop draws back from its peak: 0 for a Newtonian drop (its W/D only grows),
-            # 0.28 for the reference.
+            # 0.28 for the planar reference, 0.15 for the sphere's.
             out["recoil_depth"] = float((out["peak"] - wm) / out["peak"])
-    for t in (1.8, 2.25, 3.0, 4.2, 6.0):
+    for t in (1.8, 2.25, 3.0, 4.2, 6.0, 10.0):
         if t <= T[-1] + 1e-9:
             out[f"W_T{t:g}"] = float(np.interp(t, T, W))
     return out
@@ -443,6 +462,7 @@ CASES = {
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
     "drop_impact_oldroydb": drop_impact_oldroydb,
+    "drop_impact_3d_oldroydb": drop_impact_3d_oldroydb,
     "gravity_current": gravity_current,
 }
 
