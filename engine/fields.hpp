@@ -30,7 +30,8 @@ enum class Role : std::uint8_t { Drifted, Evolved, Rate, Predicted, Derived, Con
 enum class Field : int {
   Position, Velocity, VelocityPred, Acceleration, Pressure, Density, DensityPred, DensityRate, Mass,
   Energy, EnergyRate, Stress, NoSlipVelocity, TransportAcceleration, TransportShift,
-  PolymerStress, PolymerStressPred, PolymerStressRate, Count
+  PolymerStress, PolymerStressPred, PolymerStressRate, LogConformation, LogConformationPred,
+  LogConformationRate, Count
 };
 inline constexpr int kFieldCount = static_cast<int>(Field::Count);
 /// The most components a field has (the 3D symmetric tensor).
@@ -48,7 +49,8 @@ struct FieldInfo {
   Field rate = Field::Count;       ///< Evolved: its time derivative; Drifted: the velocity
   Field predicted = Field::Count;  ///< Evolved: the copy the passes see (Count: none)
   /// Evolved: also kicked at wall particles, whose value is then a boundary state the wall
-  /// passes keep (the polymer stress: laws/oldroyd_b.hpp). Otherwise fluid particles only.
+  /// passes keep (the polymer's state: laws/oldroyd_b.hpp, laws/log_conformation.hpp). Otherwise
+  /// fluid particles only.
   bool evolvedOnWalls = false;
 };
 
@@ -72,6 +74,9 @@ inline constexpr std::array<FieldInfo, kFieldCount> kFields = {{
     {Field::PolymerStress,        "polymer_stress",         Shape::SymTensor, Role::Evolved,   true,  true,  true,  "Pa", Field::PolymerStressRate, Field::PolymerStressPred, true},
     {Field::PolymerStressPred,    "polymer_stress_pred",    Shape::SymTensor, Role::Predicted, true,  false, true,  "Pa"},
     {Field::PolymerStressRate,    "polymer_stress_rate",    Shape::SymTensor, Role::Rate,      true,  false, true,  "Pa/s"},
+    {Field::LogConformation,      "log_conformation",       Shape::SymTensor, Role::Evolved,   true,  true,  true,  "1", Field::LogConformationRate, Field::LogConformationPred, true},
+    {Field::LogConformationPred,  "log_conformation_pred",  Shape::SymTensor, Role::Predicted, true,  false, true,  "1"},
+    {Field::LogConformationRate,  "log_conformation_rate",  Shape::SymTensor, Role::Rate,      true,  false, true,  "1/s"},
 }};
 
 constexpr const FieldInfo& fieldInfo(Field f) { return kFields[static_cast<int>(f)]; }

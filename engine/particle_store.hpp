@@ -109,6 +109,15 @@ struct ParticleStore {
   auto tauPPred() const { return column<Field::PolymerStressPred>(); }
   auto dtauPdt() { return column<Field::PolymerStressRate>(); }
   auto dtauPdt() const { return column<Field::PolymerStressRate>(); }
+  /// The polymer's log-conformation Psi = log c, c = I + (lambda / eta_p) tau_p (dimensionless,
+  /// packed by symIndex; optional, physics.polymer_form = "log_conformation", which then carries it
+  /// instead of tau_p): the advanced state, the predicted copy the passes see, and its rate (1/s).
+  auto psi() { return column<Field::LogConformation>(); }
+  auto psi() const { return column<Field::LogConformation>(); }
+  auto psiPred() { return column<Field::LogConformationPred>(); }
+  auto psiPred() const { return column<Field::LogConformationPred>(); }
+  auto dpsidt() { return column<Field::LogConformationRate>(); }
+  auto dpsidt() const { return column<Field::LogConformationRate>(); }
 
   std::vector<Kind> kind;
   std::vector<std::int64_t> id;
