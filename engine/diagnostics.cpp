@@ -312,7 +312,8 @@ std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepL
              "viscosity or density diffusion (physics.density_diffusion)";
     case HealthFailure::ConformationLost:
       return fmt::format("the polymer stress outgrew what the plain stress form holds at this Weissenberg number "
-                         "(lambda = {} s): refine numerics.spacing or lower time.dt_safety",
+                         "(lambda = {} s): refine numerics.spacing, lower time.dt_safety or carry the polymer "
+                         "as its log-conformation (physics.polymer_form = \"log_conformation\")",
                          st.physics.relaxationTime_s);
     case HealthFailure::StepCollapse:
       return fmt::format("accelerations grew without bound (force limit now {:.3g} s): the run is going "

@@ -61,7 +61,9 @@ struct HealthProblem {
 /// fluid outside the domain box or inside a wall, density deviation above
 /// settings.health.maxDensityDeviation, an Oldroyd-B conformation c = I + (lambda / eta_p) tau_p
 /// that is not positive definite (the plain stress form's failure at high Weissenberg number: a
-/// conformation is a covariance of polymer end-to-end vectors), and (automatic dt) the step below
+/// conformation is a covariance of polymer end-to-end vectors; the log-conformation form's
+/// c = exp(Psi) is positive definite for any finite Psi, which the non-finite check covers), and
+/// (automatic dt) the step below
 /// settings.health.minStepFraction x firstStep_s. Serial and O(N).
 template <int D>
 std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,

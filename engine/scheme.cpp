@@ -10,6 +10,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   const bool stressForm = settings.physics.viscousForm == ViscousForm::StressTensor;
   // A polymer stress needs the stress form (the case reader refuses it with the Laplacian one).
   s.polymer = settings.physics.polymerViscosity_Pas > 0.0 && stressForm;
+  s.logConformation = s.polymer && settings.physics.polymerForm == PolymerForm::LogConformation;
   s.stress = (viscous && stressForm) || s.polymer;
   s.laplacianViscosity = viscous && settings.physics.viscousForm == ViscousForm::Laplacian;
   s.artificialViscosity = settings.physics.avAlpha > 0.0 || settings.physics.avBeta > 0.0;

@@ -15,6 +15,7 @@ struct Scheme {
   bool stress = false;               ///< velocity-gradient pass and the constitutive law's stress
                                      ///< (eta > 0 or a polymer); with walls also the wall-stress pass
   bool polymer = false;              ///< Oldroyd-B law: the polymer stress field and its rate (eta_p > 0)
+  bool logConformation = false;      ///< ... carried as Psi = log c instead (physics.polymer_form)
   bool laplacianViscosity = false;   ///< Morris pair viscosity (eta > 0, viscous_form = laplacian)
   bool artificialViscosity = false;  ///< Monaghan Pi_ij term (alpha or beta > 0)
   bool gravity = false;              ///< body force term (g != 0)

@@ -20,6 +20,12 @@ enum class ViscousForm {
   Laplacian      ///< Morris et al. (1997): eta Laplacian of v straight from v_ij, pair by pair
 };
 
+/// The state an Oldroyd-B polymer carries (physics.polymer_form).
+enum class PolymerForm {
+  Stress,          ///< tau_p, by the upper-convected Maxwell equation (laws/oldroyd_b.hpp)
+  LogConformation  ///< Psi = log c, c = I + (lambda / eta_p) tau_p (Fattal & Kupferman 2004; laws/log_conformation.hpp)
+};
+
 /// What happens to a fluid particle that leaves the domain box.
 enum class ExitPolicy { Drop, Error };
 
@@ -31,6 +37,7 @@ struct PhysicsSettings {
   double viscosity_Pas = 0.0;         ///< dynamic viscosity eta (Newtonian stress; the solvent's eta_s with a polymer)
   double polymerViscosity_Pas = 0.0;  ///< Oldroyd-B polymer viscosity eta_p (laws/oldroyd_b.hpp); 0 = Newtonian
   double relaxationTime_s = 0.0;      ///< its relaxation time lambda (> 0 with a polymer)
+  PolymerForm polymerForm = PolymerForm::Stress;  ///< with a polymer: the state it carries
   ViscousForm viscousForm = ViscousForm::StressTensor;
   double avAlpha = 0.0;               ///< Monaghan artificial viscosity alpha
   double avBeta = 0.0;                ///< Monaghan artificial viscosity beta

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "engine/laws/log_conformation.hpp"
 #include "engine/laws/newtonian.hpp"
 #include "engine/laws/oldroyd_b.hpp"
 #include "engine/passes/equation_of_state.hpp"
@@ -87,7 +88,9 @@ template <int D>
 template <class Kernel>
 void Simulation<D>::buildStep(const Kernel& kernel) {
   const PhysicsSettings& ph = settings_.physics;
-  if (scheme_.polymer)
+  if (scheme_.logConformation)
+    buildStep(kernel, LogConformationLaw{ph.viscosity_Pas, ph.polymerViscosity_Pas, ph.relaxationTime_s});
+  else if (scheme_.polymer)
     buildStep(kernel, OldroydBLaw{ph.viscosity_Pas, ph.polymerViscosity_Pas, ph.relaxationTime_s});
   else
     buildStep(kernel, NewtonianLaw{ph.viscosity_Pas});

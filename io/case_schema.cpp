@@ -167,7 +167,12 @@ class CaseValidator {
                         .value_or(ViscousForm::StressTensor);
     p.polymerViscosity_Pas = r.number("polymer_viscosity", "Pa s", Need::Optional, kNonNegative).value_or(0.0);
     const auto lambda = r.number("relaxation_time", "s", Need::Optional, kPositive);
+    const auto form = r.choice<PolymerForm>("polymer_form",
+                                            {{"stress", PolymerForm::Stress},
+                                             {"log_conformation", PolymerForm::LogConformation}},
+                                            Need::Optional);
     if (p.polymerViscosity_Pas > 0.0) {
+      p.polymerForm = form.value_or(PolymerForm::Stress);
       if (!lambda)
         r.fail("polymer_viscosity", "Pa s", "needs physics.relaxation_time (s, > 0): the polymer's relaxation time");
       else
@@ -175,8 +180,10 @@ class CaseValidator {
       if (p.viscousForm != ViscousForm::StressTensor)
         r.fail("polymer_viscosity", "Pa s",
                "needs physics.viscous_form = \"stress_tensor\": the polymer stress enters through the stress tensor");
-    } else if (lambda) {
-      r.fail("relaxation_time", "s", "only applies with physics.polymer_viscosity > 0 (an Oldroyd-B fluid)");
+    } else {
+      if (lambda) r.fail("relaxation_time", "s", "only applies with physics.polymer_viscosity > 0 (an Oldroyd-B fluid)");
+      // (A value that is not a form name is reported by choice() already.)
+      if (form) r.fail("polymer_form", "", "only applies with physics.polymer_viscosity > 0 (an Oldroyd-B fluid)");
     }
     p.gravity_ms2 = r.vector("gravity", "m/s^2", dim_, Need::Optional).value_or(Vec3{0, 0, 0});
     p.avAlpha = r.number("av_alpha", "", Need::Optional, kNonNegative).value_or(0.0);

@@ -604,3 +604,25 @@ TEST(CaseFileErrors, PolymerViscosityAndRelaxationTime) {
   const auto laplacian = errorOf(edited(polymer, "viscosity = 4.0", "viscosity = 4.0\nviscous_form = \"laplacian\""));
   EXPECT_TRUE(hasProblem(laplacian, {"physics.polymer_viscosity = 2.0 Pa s", "needs physics.viscous_form = \"stress_tensor\""}));
 }
+
+TEST(CaseFileErrors, PolymerForm) {
+  const std::string polymer =
+      edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\npolymer_viscosity = 2.0\nrelaxation_time = 0.01");
+  EXPECT_EQ(parseCase(polymer, "drop.toml").settings.physics.polymerForm, sph::PolymerForm::Stress);  // the default
+  const std::string log = edited(polymer, "relaxation_time = 0.01", "relaxation_time = 0.01\npolymer_form = \"log_conformation\"");
+  EXPECT_EQ(parseCase(log, "drop.toml").settings.physics.polymerForm, sph::PolymerForm::LogConformation);
+  const std::string stress = edited(polymer, "relaxation_time = 0.01", "relaxation_time = 0.01\npolymer_form = \"stress\"");
+  EXPECT_EQ(parseCase(stress, "drop.toml").settings.physics.polymerForm, sph::PolymerForm::Stress);
+  // Either value without a polymer, named with the key and the rule.
+  for (const char* form : {"\"log_conformation\"", "\"stress\""}) {
+    const auto lonely = errorOf(edited(kDrop, "viscosity = 4.0", std::string("viscosity = 4.0\npolymer_form = ") + form));
+    EXPECT_TRUE(hasProblem(lonely, {"physics.polymer_form = ", form, "only applies with physics.polymer_viscosity > 0"}));
+  }
+  const auto unknown = errorOf(edited(polymer, "relaxation_time = 0.01", "relaxation_time = 0.01\npolymer_form = \"log\""));
+  EXPECT_TRUE(hasProblem(unknown, {"physics.polymer_form = \"log\": must be one of \"stress\", \"log_conformation\""}));
+  const auto number = errorOf(edited(polymer, "relaxation_time = 0.01", "relaxation_time = 0.01\npolymer_form = 1"));
+  EXPECT_TRUE(hasProblem(number, {"physics.polymer_form = 1: must be one of"}));
+  // A command-line override goes through the same rules.
+  const auto overridden = errorOf(kDrop, {"physics.polymer_form=\"log_conformation\""});
+  EXPECT_TRUE(hasProblem(overridden, {"physics.polymer_form", "only applies with physics.polymer_viscosity > 0"}));
+}

@@ -2,15 +2,20 @@
 // integrator that evolves Psi = log c (engine/integrator.hpp): its rate against the
 // upper-convected Maxwell rate of c for any c (equal eigenvalues included), relaxation at rest,
 // steady and start-up simple shear, planar extension, the plain form on the same velocity
-// history, the no-gradient wall value.
+// history, the no-gradient wall value, the health monitor, and which fields a scheme allocates.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
+#include "engine/diagnostics.hpp"
 #include "engine/integrator.hpp"
 #include "engine/laws/log_conformation.hpp"
 #include "engine/laws/oldroyd_b.hpp"
+#include "engine/scene_builder.hpp"
+#include "engine/simulation.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace sph;
 
@@ -324,4 +329,54 @@ TYPED_TEST(LogConformation, AWallWithoutGradientCarriesNoStress) {
   integrator.kickDrift(s, 0.1);
   integrator.kick(s, 0.1);
   for (int k = 0; k < ParticleStore<D>::kStressComponents; ++k) EXPECT_EQ(s.psi()[k][1], 0.0);
+}
+
+namespace {
+Settings logConformationDrop() {
+  Settings st = scenes::dropImpact(1e-3);
+  st.physics.polymerViscosity_Pas = kEtaP;
+  st.physics.relaxationTime_s = kLambda;
+  st.physics.polymerForm = PolymerForm::LogConformation;
+  return st;
+}
+}  // namespace
+
+// c = exp(Psi) is positive definite for any finite Psi: a strongly stretched one is healthy (the
+// plain form's conformation check has nothing to check), a NaN in Psi is not.
+TEST(LogConformationHealth, OnlyANonFiniteLogConformationStopsTheRun) {
+  const Settings st = logConformationDrop();
+  Simulation<2> sim(st, buildScene<2>(st));
+  EXPECT_FALSE(checkHealth(sim.store(), st, 1e-5, 1e-5).has_value());
+  ParticleStore<2> s = sim.store();
+  s.psi()[symIndex<2>(0, 0)][9] = 30.0;  // c_xx = 1e13
+  s.psi()[symIndex<2>(1, 1)][9] = -30.0;
+  s.psi()[symIndex<2>(0, 1)][9] = 5.0;
+  EXPECT_FALSE(checkHealth(s, st, 1e-5, 1e-5).has_value());
+  s.psi()[symIndex<2>(0, 1)][9] = std::numeric_limits<double>::quiet_NaN();
+  const auto pb = checkHealth(s, st, 1e-5, 1e-5);
+  ASSERT_TRUE(pb.has_value());
+  EXPECT_EQ(pb->failure, HealthFailure::NonFinite);
+  EXPECT_EQ(pb->ids, std::vector<std::int64_t>{s.id[9]});
+  EXPECT_NE(pb->what.find("log_conformation"), std::string::npos) << pb->what;
+}
+
+TEST(LogConformationScheme, ItsFieldsExistOnlyWithThatForm) {
+  const Field logFields[] = {Field::LogConformation, Field::LogConformationPred, Field::LogConformationRate};
+  const Field plainFields[] = {Field::PolymerStress, Field::PolymerStressPred, Field::PolymerStressRate};
+  Settings st = logConformationDrop();
+  Simulation<2> log(st, buildScene<2>(st));
+  for (Field f : logFields) EXPECT_TRUE(log.store().isActive(f)) << fieldInfo(f).name;
+  for (Field f : plainFields) EXPECT_FALSE(log.store().isActive(f)) << fieldInfo(f).name;
+  // The polymer's time-step limits are the plain form's.
+  EXPECT_DOUBLE_EQ(log.limits().relaxation_s, 0.5 * kLambda);
+  st.physics.polymerForm = PolymerForm::Stress;
+  Simulation<2> plain(st, buildScene<2>(st));
+  for (Field f : logFields) EXPECT_FALSE(plain.store().isActive(f)) << fieldInfo(f).name;
+  for (Field f : plainFields) EXPECT_TRUE(plain.store().isActive(f)) << fieldInfo(f).name;
+  EXPECT_EQ(plain.limits().elastic_s, log.limits().elastic_s);
+  st = scenes::dropImpact(1e-3);
+  st.physics.polymerForm = PolymerForm::LogConformation;  // (the case reader refuses this without eta_p)
+  Simulation<2> newtonian(st, buildScene<2>(st));
+  for (Field f : logFields) EXPECT_FALSE(newtonian.store().isActive(f)) << fieldInfo(f).name;
+  for (Field f : plainFields) EXPECT_FALSE(newtonian.store().isActive(f)) << fieldInfo(f).name;
 }
