@@ -30,6 +30,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "engine/laws/log_conformation.hpp"
 #include "io/atomic_file.hpp"
 
 namespace sph::io {
@@ -59,18 +60,20 @@ vtkNew<vtkSOADataArrayTemplate<double>> vectorView(const char* name, const std::
   return arr;
 }
 
-// A packed symmetric tensor (fields.hpp symIndex) as VTK's 6 components xx yy zz xy yz xz, in
-// place; in 2D the z components are `zeros`.
+// VTK's 6 components of a symmetric tensor: xx yy zz xy yz xz.
+constexpr int kVtkTensorPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+
+// A packed symmetric tensor (fields.hpp symIndex) as VTK's 6 components, in place; in 2D the z
+// components are `zeros`.
 template <int D>
 vtkNew<vtkSOADataArrayTemplate<double>> symTensorView(const char* name,
                                                       const std::array<const double*, kMaxComponents>& a,
                                                       const double* zeros, Eigen::Index n) {
-  constexpr int kVtkPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
   vtkNew<vtkSOADataArrayTemplate<double>> arr;
   arr->SetName(name);
   arr->SetNumberOfComponents(6);
   for (int k = 0; k < 6; ++k) {
-    const int a0 = kVtkPairs[k][0], b0 = kVtkPairs[k][1];
+    const int a0 = kVtkTensorPairs[k][0], b0 = kVtkTensorPairs[k][1];
     const double* comp = (a0 < D && b0 < D) ? a[static_cast<std::size_t>(symIndex<D>(a0, b0))] : zeros;
     arr->SetArray(k, const_cast<double*>(comp), n, /*updateMaxId=*/k == 0, /*save=*/true);
   }
@@ -148,15 +151,43 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
     }
   }
 
-  if (frame.has(Field::PolymerStress)) {
+  // A frame that carries the log-conformation Psi instead of tau_p gets tau_p under the plain
+  // form's name, so that what reads polymer_stress reads either form.
+  vtkNew<vtkDoubleArray> derivedTauP;
+  const bool logConformation = frame.has(Field::LogConformation) && !frame.has(Field::PolymerStress);
+  if (logConformation) {
+    if (!(frame.polymerModulus_Pa > 0.0))
+      throw std::invalid_argument("writeVtu: a frame with the log-conformation needs its polymer modulus");
+    const auto& psi = frame.columns[static_cast<int>(Field::LogConformation)];
+    derivedTauP->SetName("polymer_stress");
+    derivedTauP->SetNumberOfComponents(6);
+    derivedTauP->SetNumberOfTuples(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Eigen::Matrix<double, D, D> Psi;
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) Psi(a, b) = psi[static_cast<std::size_t>(symIndex<D>(a, b))][i];
+      const Eigen::Matrix<double, D, D> tauP = polymerStressOfLogConformation<D>(Psi, frame.polymerModulus_Pa);
+      for (int k = 0; k < 6; ++k) {
+        const int a = kVtkTensorPairs[k][0], b = kVtkTensorPairs[k][1];
+        derivedTauP->SetComponent(i, k, a < D && b < D ? tauP(a, b) : 0.0);
+      }
+    }
+    pd->AddArray(derivedTauP);
+  }
+
+  if (frame.has(Field::PolymerStress) || logConformation) {
     // The polymer's first normal stress difference N1 = tau_p,xx - tau_p,yy (Pa), the quantity a
     // rheometer reads; its own array (a copy) so ParaView can colour by it without a Calculator.
     const auto& tp = frame.columns[static_cast<int>(Field::PolymerStress)];
     vtkNew<vtkDoubleArray> n1;
     n1->SetName("first_normal_stress_difference");
     n1->SetNumberOfTuples(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      n1->SetValue(i, tp[static_cast<std::size_t>(symIndex<D>(0, 0))][i] - tp[static_cast<std::size_t>(symIndex<D>(1, 1))][i]);
+    if (logConformation) {
+      for (Eigen::Index i = 0; i < n; ++i) n1->SetValue(i, derivedTauP->GetComponent(i, 0) - derivedTauP->GetComponent(i, 1));
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i)
+        n1->SetValue(i, tp[static_cast<std::size_t>(symIndex<D>(0, 0))][i] - tp[static_cast<std::size_t>(symIndex<D>(1, 1))][i]);
+    }
     pd->AddArray(n1);
   }
 

@@ -24,6 +24,9 @@ struct FrameView {
   std::array<std::array<const double*, kMaxComponents>, kFieldCount> columns{};
   const Kind* kind = nullptr;
   const std::int64_t* id = nullptr;
+  /// G = eta_p / lambda (Pa): turns a log-conformation frame's Psi into its polymer stress
+  /// (laws/log_conformation.hpp); needed only in such a frame.
+  double polymerModulus_Pa = 0.0;
 
   bool has(Field f) const { return columns[static_cast<int>(f)][0] != nullptr; }
 };
@@ -46,7 +49,9 @@ struct FrameCopy {
 
 /// Point data written: the fields of the table marked vtu, in table order, under their table
 /// names (vectors as 3 components, z = 0 in 2D; symmetric tensors as VTK's 6, xx yy zz xy yz xz),
-/// then kind (uint8), id (int64) and health_flag. Points are the positions, 3D (z = 0 in 2D).
+/// then with a polymer its first normal stress difference (and, in a frame that carries the
+/// log-conformation instead of tau_p, tau_p = G (exp(Psi) - I) as polymer_stress before it), then
+/// kind (uint8), id (int64) and health_flag. Points are the positions, 3D (z = 0 in 2D).
 /// The file is written atomically (temporary name, then rename).
 /// @param healthFlag  if not empty (one entry per particle), also written as the uint8 array
 ///                    "health_flag": 1 marks the particles the health monitor found at fault.

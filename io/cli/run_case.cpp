@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "engine/diagnostics.hpp"
+#include "engine/laws/log_conformation.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
@@ -174,8 +175,9 @@ class RunLoop {
     if (sim_.time() <= pr_.lastFrame_s) return;
     writeFrameOf(frameView(sim_.store()), sim_.time(), {});
   }
-  std::string writeFrameOf(const FrameView<D>& frame, double time_s, const std::vector<std::uint8_t>& flag) {
+  std::string writeFrameOf(FrameView<D> frame, double time_s, const std::vector<std::uint8_t>& flag) {
     const std::string rel = fmt::format("frames/{}_{:06}.vtu", c_.name, pr_.nextFrameIndex++);
+    frame.polymerModulus_Pa = polymerModulus(st_.physics);  // for tau_p from a log-conformation
     writeVtu(frame, opt_.outDir / rel, time_s, VtuCompression::LZ4, flag);
     pvd_.add(time_s, rel);
     series_.write();

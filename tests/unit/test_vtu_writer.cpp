@@ -13,6 +13,8 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -188,12 +190,77 @@ void writeAndCheck(const fs::path& dir, bool withEnergy, VtuCompression compress
   EXPECT_EQ(t->GetComponent(0, 0), time_s);
 }
 
+/// A frame's polymer stress under either form: tau_p with every component (c = I + tau_p / G
+/// positive definite), carried as tau_p itself or as Psi = log c (by Eigen's iterative solver,
+/// not the writer's); read back, polymer_stress is tau_p (the log form's to round-off: exp(log c)),
+/// and first_normal_stress_difference its xx - yy.
+template <int D>
+void checkPolymerStress(const fs::path& dir, bool logForm) {
+  SCOPED_TRACE(::testing::Message() << "D=" << D << (logForm ? " log-conformation" : " stress"));
+  using Mat = Eigen::Matrix<double, D, D>;
+  const double G = 0.2;  // Pa
+  ParticleStore<D> s = makeStore<D>(false);
+  const Field carried = logForm ? Field::LogConformation : Field::PolymerStress;
+  s.activate(carried);
+  std::vector<Mat> tauP;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    Mat c;  // diagonally dominant
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) c(a, b) = a == b ? 1.0 + 0.3 * i + 0.2 * a : 0.05 * (a + b) + 1.0 / 30.0;
+    const Mat t = G * (c - Mat::Identity());
+    tauP.push_back(t);
+    Mat value = t;
+    if (logForm) {
+      Eigen::SelfAdjointEigenSolver<Mat> eig(Mat(Mat::Identity() + t / G));
+      ASSERT_GT(eig.eigenvalues().minCoeff(), 0.0);
+      value = eig.eigenvectors() * eig.eigenvalues().array().log().matrix().asDiagonal() * eig.eigenvectors().transpose();
+    }
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) s.columns(carried)[sph::symIndex<D>(a, b)][i] = value(a, b);
+  }
+  const fs::path file = dir / "polymer.vtu";
+  sph::io::FrameView<D> frame = sph::io::frameView(s);
+  if (logForm) {
+    EXPECT_THROW(sph::io::writeVtu(frame, file, 0.0), std::invalid_argument);  // no G, no tau_p
+    frame.polymerModulus_Pa = G;
+  }
+  sph::io::writeVtu(frame, file, 0.0);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  vtkDataArray* t = arrayNamed(grid, "polymer_stress");
+  vtkDataArray* n1 = arrayNamed(grid, "first_normal_stress_difference");
+  ASSERT_NE(t, nullptr);
+  ASSERT_NE(n1, nullptr);
+  ASSERT_EQ(t->GetNumberOfComponents(), 6);
+  EXPECT_EQ(arrayNamed(grid, "log_conformation") != nullptr, logForm);
+  const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};  // VTK's order
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const double scale = tauP[i].cwiseAbs().maxCoeff();
+    for (int k = 0; k < 6; ++k) {
+      const int a = pairs[k][0], b = pairs[k][1];
+      const double expected = a < D && b < D ? tauP[i](a, b) : 0.0;
+      // The log form's to 1e-14 of G |c|: a few tens of ulps of c = exp(log c), times G.
+      if (logForm) EXPECT_NEAR(t->GetComponent(i, k), expected, 1e-14 * (G + scale)) << "particle " << i << " component " << k;
+      else EXPECT_EQ(t->GetComponent(i, k), expected);
+    }
+    EXPECT_EQ(n1->GetComponent(i, 0), t->GetComponent(i, 0) - t->GetComponent(i, 1));
+  }
+}
+
 }  // namespace
 
 TEST_F(IoTest, Vtu2dLz4WithEnergy) { writeAndCheck<2>(dir_, true, VtuCompression::LZ4); }
 TEST_F(IoTest, Vtu2dUncompressedNoEnergy) { writeAndCheck<2>(dir_, false, VtuCompression::None); }
 TEST_F(IoTest, Vtu3dLz4NoEnergy) { writeAndCheck<3>(dir_, false, VtuCompression::LZ4); }
 TEST_F(IoTest, Vtu3dUncompressedWithEnergy) { writeAndCheck<3>(dir_, true, VtuCompression::None); }
+TEST_F(IoTest, VtuPolymerStressOfEitherForm) {
+  for (const bool logForm : {false, true}) {
+    checkPolymerStress<2>(dir_, logForm);
+    checkPolymerStress<3>(dir_, logForm);
+  }
+}
 
 TEST_F(IoTest, VtuOverwritesExistingFrame) {
   const fs::path file = dir_ / "f.vtu";
