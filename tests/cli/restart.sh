@@ -5,7 +5,7 @@
 #     stopped at 125, resumed to 260 and resumed again, end in bit-for-bit the same state as an
 #     uninterrupted run (compare_checkpoints compares every particle array), and the resumed
 #     timeseries.csv keeps every row of the uninterrupted one; the same with particle shifting on,
-#     and on the coarse Oldroyd-B channel (the polymer stress);
+#     and on the coarse Oldroyd-B channel (the polymer stress, and its log-conformation form);
 #  2. SIGTERM and SIGINT stop a run after the current step with exit code 4, a frame, a closed
 #     .pvd and a checkpoint; the SIGTERM run resumed also ends in the uninterrupted state;
 #  3. a damaged checkpoint is refused with a reason (exit 2).
@@ -52,6 +52,13 @@ ob_args=("$src/cases/oldroyd_b_poiseuille.toml" --set time.end=0.05 --set output
   || fail "Oldroyd-B run to step 150"
 "$sph" resume "$out/ob_B" --quiet --threads 1 > /dev/null 2>&1 || fail "resume Oldroyd-B"
 "$compare" "$out/ob_A/checkpoint.bin" "$out/ob_B/checkpoint.bin" || fail "Oldroyd-B: stopped at 150 + resumed != uninterrupted"
+# ... and with the polymer carried as its log-conformation (the evolved field log_conformation).
+lc_args=("${ob_args[@]}" --set 'physics.polymer_form="log_conformation"')
+"$sph" run "${lc_args[@]}" --out "$out/lc_A" --checkpoint-every 1000 > /dev/null 2>&1 || fail "uninterrupted log-conformation run"
+"$sph" run "${lc_args[@]}" --out "$out/lc_B" --checkpoint-every 1000 --max-steps 150 > /dev/null 2>&1 \
+  || fail "log-conformation run to step 150"
+"$sph" resume "$out/lc_B" --quiet --threads 1 > /dev/null 2>&1 || fail "resume log-conformation"
+"$compare" "$out/lc_A/checkpoint.bin" "$out/lc_B/checkpoint.bin" || fail "log-conformation: stopped at 150 + resumed != uninterrupted"
 # The comparison can fail: the state at step 125 is not the final one.
 set +e; "$compare" "$out/A/checkpoint.bin" "$out/C125.bin" > /dev/null; rc=$?; set -e
 [ $rc -eq 1 ] || fail "compare_checkpoints does not see a difference (exit $rc)"
