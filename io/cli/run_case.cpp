@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "engine/diagnostics.hpp"
+#include "engine/laws/log_conformation.hpp"
 #include "engine/laws/oldroyd_b.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
@@ -67,8 +68,9 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
   if (const PhysicsSettings& ph = st.physics; ph.polymerViscosity_Pas > 0.0) {
     // Wi against the case's reference time: the flow's own time scale (cases/README.md, [case]).
     fmt::print(out,
-               "  Oldroyd-B polymer: eta_p = {} Pa s, lambda = {} s, beta = eta_s / (eta_s + eta_p) = {:.4g}, "
+               "  Oldroyd-B polymer{}: eta_p = {} Pa s, lambda = {} s, beta = eta_s / (eta_s + eta_p) = {:.4g}, "
                "Wi = lambda / reference_time = {:.4g}, elastic wave speed c_e = {:.4g} m/s\n",
+               ph.polymerForm == PolymerForm::LogConformation ? " (log-conformation form)" : "",
                ph.polymerViscosity_Pas, ph.relaxationTime_s,
                ph.viscosity_Pas / (ph.viscosity_Pas + ph.polymerViscosity_Pas),
                ph.relaxationTime_s / c.referenceTime_s, elasticWaveSpeed(ph));
@@ -180,8 +182,9 @@ class RunLoop {
     if (sim_.time() <= pr_.lastFrame_s) return;
     writeFrameOf(frameView(sim_.store()), sim_.time(), {});
   }
-  std::string writeFrameOf(const FrameView<D>& frame, double time_s, const std::vector<std::uint8_t>& flag) {
+  std::string writeFrameOf(FrameView<D> frame, double time_s, const std::vector<std::uint8_t>& flag) {
     const std::string rel = fmt::format("frames/{}_{:06}.vtu", c_.name, pr_.nextFrameIndex++);
+    frame.polymerModulus_Pa = polymerModulus(st_.physics);  // for tau_p from a log-conformation
     writeVtu(frame, opt_.outDir / rel, time_s, VtuCompression::LZ4, flag);
     pvd_.add(time_s, rel);
     series_.write();
