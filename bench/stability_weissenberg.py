@@ -3,7 +3,7 @@
 
 The visco-elastic drop (cases/drop_impact_oldroydb.toml: beta = 0.1, eta_0 = 4 Pa s, Re = 5) at
 Wi = lambda U / D in {0.1, 0.3, 1, 3, 10} (lambda = Wi x 20 ms), for each polymer-stress form the
-engine has (the plain stress form) and two cures for the tensile instability: the case file's
+engine has (physics.polymer_form: stress, log_conformation) and two cures for the tensile instability: the case file's
 particle shifting (A = 4) and Monaghan's artificial stress (epsilon = 0.2, no shifting). At the
 case file's spacing (D/50) and --spacing values, to T = 6 (--end), 1 thread a run.
 
@@ -33,7 +33,7 @@ from stability import MIN_PAIR, classify  # noqa: E402
 CASE = os.path.join(ROOT, "cases", "drop_impact_oldroydb.toml")
 REFERENCE_TIME_S = 0.02  # the case's D / U
 WEISSENBERG = [0.1, 0.3, 1.0, 3.0, 10.0]
-FORMS = ["stress"]
+FORMS = ["stress", "log_conformation"]
 CURES = {"shifting 4": ["numerics.particle_shifting=4"],
          "artificial stress 0.2": ["numerics.particle_shifting=0", "numerics.artificial_stress=0.2"]}
 FIELDS = ["form", "cure", "spacing_m", "Wi", "outcome", "reason", "T_reached", "min_pair_over_dx",

@@ -66,6 +66,9 @@ Eigen::Matrix<double, D, D> polymerStressOfLogConformation(const Eigen::Matrix<d
   return polymerStressOfEigen<D>(eig.eigenvectors(), eig.eigenvalues(), modulus_Pa);
 }
 
+/// As kStressFormStableWeissenberg (oldroyd_b.hpp), for this form.
+inline constexpr double kLogConformationStableWeissenberg = 1.0;
+
 struct LogConformationLaw {
   double solventViscosity_Pas;  ///< eta_s
   double polymerViscosity_Pas;  ///< eta_p

@@ -24,6 +24,7 @@ namespace sph {
 
 /// The largest Weissenberg number (lambda over the case's reference time) up to which the stability
 /// map's planar visco-elastic drop ran to its end at every Wi it tried with this form
+/// (log_conformation.hpp has the other form's)
 /// (bench/results/stability_weissenberg.md); above it `sph` warns.
 inline constexpr double kStressFormStableWeissenberg = 0.1;
 

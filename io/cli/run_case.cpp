@@ -74,12 +74,14 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
                ph.polymerViscosity_Pas, ph.relaxationTime_s,
                ph.viscosity_Pas / (ph.viscosity_Pas + ph.polymerViscosity_Pas),
                ph.relaxationTime_s / c.referenceTime_s, elasticWaveSpeed(ph));
-    if (const double wi = ph.relaxationTime_s / c.referenceTime_s; wi > kStressFormStableWeissenberg)
+    const bool logForm = ph.polymerForm == PolymerForm::LogConformation;
+    const double stableWi = logForm ? kLogConformationStableWeissenberg : kStressFormStableWeissenberg;
+    if (const double wi = ph.relaxationTime_s / c.referenceTime_s; wi > stableWi)
       fmt::print(stderr,
-                 "warning: Wi = {:.4g} is above {}, the largest Weissenberg number at which the stability map ran "
-                 "the planar visco-elastic drop to its end with the plain stress form (bench/results/stability_weissenberg.md): "
+                 "warning: Wi = {:.4g} is above {}, the largest Weissenberg number up to which the stability map ran "
+                 "the planar visco-elastic drop to its end with the {} form (bench/results/stability_weissenberg.md): "
                  "the particle arrangement may break up (the tensile instability)\n",
-                 wi, kStressFormStableWeissenberg);
+                 wi, stableWi, logForm ? "log-conformation" : "plain stress");
   }
   fmt::print(out, "  time-step limits: {}\n", lim.describe());
   fmt::print(out, "  dt = {:.4g} s ({}), end = {} s: about {} steps\n", dt,

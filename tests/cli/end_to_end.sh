@@ -45,4 +45,12 @@ grep -q "warning: Wi = 1 is above 0.1" "$out/info_wi1.err" || fail "info: no war
 "$sph" info "$src/cases/drop_impact_oldroydb.toml" --set physics.relaxation_time=0.002 > "$out/info_wi01" \
   2> "$out/info_wi01.err" || fail "info (Wi = 0.1) failed"
 ! grep -q "warning" "$out/info_wi01.err" || fail "info: a warning for Wi = 0.1, within the map's range"
+# The log-conformation form's range is its own (Wi = 1 in the map).
+"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set 'physics.polymer_form="log_conformation"' > "$out/info_log1" \
+  2> "$out/info_log1.err" || fail "info (log form, Wi = 1) failed"
+! grep -q "warning" "$out/info_log1.err" || fail "info: a warning for the log form at Wi = 1, within its range"
+"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set 'physics.polymer_form="log_conformation"' \
+  --set physics.relaxation_time=0.06 > "$out/info_log3" 2> "$out/info_log3.err" || fail "info (log form, Wi = 3) failed"
+grep -q "warning: Wi = 3 is above 1, .* with the log-conformation form" "$out/info_log3.err" \
+  || fail "info: no warning for the log form at Wi = 3"
 echo "end_to_end: OK"
