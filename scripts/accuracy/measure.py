@@ -263,10 +263,38 @@ def drop_impact_3d_oldroydb(run_dir):
                                OLDROYD_B_SPHERE_END_T)
 
 
+def body_width(frame, support_m):
+    """The x-extent of the drop's main body (the caller adds one spacing): the largest set of fluid
+    particles connected through the kernel (pairs closer than its support), so that a few particles
+    thrown clear of the drop (they no longer interact with it) do not count."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+    x = frame.x[frame.fluid()]
+    pairs = cKDTree(x).query_pairs(support_m, output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(x), len(x)))
+    _, label = connected_components(graph, directed=False)
+    body = label == np.bincount(label).argmax()
+    return float(np.ptp(x[body, 0]))
+
+
 def _visco_elastic_drop(run_dir, reference, split_T, end_T):
     """W/D against a reference curve (Tr, Wr): the RMS over T in [1, end_T], the peak over
-    [1, split_T] and the recoil minimum over [split_T, end_T]."""
-    ts = timeseries(run_dir)
+    [1, split_T] and the recoil minimum over [split_T, end_T]. The same for the main body's width
+    (body_width, from the frames) under body_*: the reference has no particles thrown clear."""
+    out = _width_against(timeseries(run_dir), reference, split_T, end_T)
+    case = run_case(run_dir)
+    dx = case["numerics"]["spacing"]
+    support = 2.0 * case["numerics"]["smoothing_ratio"] * dx  # both kernels' support is 2h
+    D = case["case"]["reference_length"]
+    body = [(f.time / case["case"]["reference_time"], (body_width(f, support) + dx) / D) for f in frames(run_dir)]
+    out.update({f"body_{k}": v for k, v in _width_against({"T": np.array([t for t, _ in body]),
+                                                            "width_over_length": np.array([w for _, w in body])},
+                                                           reference, split_T, end_T).items()})
+    return out
+
+
+def _width_against(ts, reference, split_T, end_T):
     T, W = ts["T"], ts["width_over_length"]
     Tr, Wr = reference
     end = min(end_T, T[-1])

@@ -91,6 +91,10 @@ sph_accuracy_test(gravity_current gravity_current
   "sigma_error_t1>=0.03 sigma_error_t1<=0.13 front_error_t1>=0.05 front_error_t1<=0.25"
   --set numerics.spacing=1e-3 --set fluid.0.min=[-0.02,5e-4] --set fluid.0.max=[0.02,0.0105]
   --set time.end=1.0)
+# The visco-elastic drops' main-body width (scripts/accuracy/measure.py body_width): exact on a
+# lattice disc with a pair of particles detached from it and one connected to it.
+add_test(NAME measure_body_width COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_body_width.py)
+set_tests_properties(measure_body_width PROPERTIES LABELS validation TIMEOUT 60)
 # The gravity current's reference: the lubrication PDE solver against the exact similarity solution
 # (front and RMS half-width within 1e-5 measured; from a block, the x_N^5 rate within 1e-5 of
 # eta_N^5 beta q^3). 0.1% is far above the solver's error and below any wrong constant or flux
