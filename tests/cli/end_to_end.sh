@@ -39,18 +39,21 @@ grep -q "exceeds the stability limit" "$out/log4" || fail "unstable dt: no reaso
 [ ! -e "$out/unstable/timeseries.csv" ] || fail "unstable dt: output written"
 "$sph" info "$src/cases/drop_impact.toml" > "$out/info" || fail "info failed"
 grep -q "7957 fluid" "$out/info" || fail "info: the paper case should have 7957 fluid particles"
-# A Weissenberg number above the stability map's range is warned of, naming the limit; one within it is not.
-"$sph" info "$src/cases/drop_impact_oldroydb.toml" > "$out/info_wi1" 2> "$out/info_wi1.err" || fail "info (Wi = 1) failed"
-grep -q "warning: Wi = 1 is above 0.1" "$out/info_wi1.err" || fail "info: no warning for Wi = 1"
-"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set physics.relaxation_time=0.002 > "$out/info_wi01" \
-  2> "$out/info_wi01.err" || fail "info (Wi = 0.1) failed"
-! grep -q "warning" "$out/info_wi01.err" || fail "info: a warning for Wi = 0.1, within the map's range"
-# The log-conformation form's range is its own (Wi = 1 in the map).
-"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set 'physics.polymer_form="log_conformation"' > "$out/info_log1" \
-  2> "$out/info_log1.err" || fail "info (log form, Wi = 1) failed"
-! grep -q "warning" "$out/info_log1.err" || fail "info: a warning for the log form at Wi = 1, within its range"
-"$sph" info "$src/cases/drop_impact_oldroydb.toml" --set 'physics.polymer_form="log_conformation"' \
-  --set physics.relaxation_time=0.06 > "$out/info_log3" 2> "$out/info_log3.err" || fail "info (log form, Wi = 3) failed"
-grep -q "warning: Wi = 3 is above 1, .* with the log-conformation form" "$out/info_log3.err" \
+# A Weissenberg number above the stability map's range for the chosen form is warned of, naming the
+# limit; one within it is not. The case file has the log-conformation form (its range: Wi = 1).
+case_ob="$src/cases/drop_impact_oldroydb.toml"
+info_err() {  # sph info's stderr in $out/wi.err
+  "$sph" info "$case_ob" "$@" > /dev/null 2> "$out/wi.err" || fail "info $* failed: $(cat "$out/wi.err")"
+}
+plain=(--set 'physics.polymer_form="stress"')
+info_err "${plain[@]}"
+grep -q "warning: Wi = 1 is above 0.1, .* with the plain stress form" "$out/wi.err" \
+  || fail "info: no warning for the plain form at Wi = 1"
+info_err "${plain[@]}" --set physics.relaxation_time=0.002
+! grep -q "warning" "$out/wi.err" || fail "info: a warning for the plain form at Wi = 0.1, within its range"
+info_err
+! grep -q "warning" "$out/wi.err" || fail "info: a warning for the log form at Wi = 1, within its range"
+info_err --set physics.relaxation_time=0.06
+grep -q "warning: Wi = 3 is above 1, .* with the log-conformation form" "$out/wi.err" \
   || fail "info: no warning for the log form at Wi = 3"
 echo "end_to_end: OK"

@@ -32,14 +32,14 @@ sph_accuracy_test(couette couette "l2_worst<=0.04"
 # numerics before the background pressure (cubic spline, h = 1.3 dx) break up: 16.6% at t = 2 s.
 sph_accuracy_test(oldroyd_b_poiseuille oldroyd_b_poiseuille "l2_worst_check_times<=0.03 tau_l2_worst_check_times<=0.10"
   --set time.end=2.5)
-# The Oldroyd-B drop at Wi = 1 (cases/drop_impact_oldroydb.toml as shipped, D/50) to T = 6 against
-# its VOF reference: measured peak W/D 2.41 (9.0% wide, 0.13 late) and a recoil to 2.00 (25% wide),
-# 17% below the peak. Not the issue's floors (5%; bench/results/oldroyd_b.md): a guard that the
-# elastic recoil is there (a Newtonian drop draws back 0%, the reference 28%) and the peak no
-# wider; 12% and a depth of 10% fail the solvent-only drop (W/D 5.4 at T = 3) and the runs that
-# break up or stream out (every other row of the numerics sweep).
-sph_accuracy_test(drop_impact_oldroydb drop_impact_oldroydb "peak_error<=0.12 recoil_depth>=0.10"
-  --set time.end=0.12)
+# The Oldroyd-B drop at Wi = 1 (cases/drop_impact_oldroydb.toml at D/50, half its spacing) to T = 6
+# against its VOF reference, on the drop's main body (measure.py body_width): measured peak W/D 2.46
+# (11% wide of 2.21) and a recoil to 1.76, 29% below the peak (the reference's 28%). Not the
+# issue's floors (5% at D/100; bench/results/oldroyd_b.md): a guard that the elastic recoil is
+# there (a Newtonian drop draws back 0%) and the body does not run away (the solvent alone spreads
+# to 5.4 D); 15% and a depth of 15% leave room for the coarse lattice's scatter.
+sph_accuracy_test(drop_impact_oldroydb drop_impact_oldroydb "body_peak_error<=0.15 body_recoil_depth>=0.15"
+  --set numerics.spacing=4e-4 --set time.end=0.12)
 # The Oldroyd-B drop at Wi = 0.01 against the Newtonian drop of the same total viscosity (the
 # tolerance and why: in the script).
 add_test(NAME oldroyd_b_drop_limit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oldroyd_b_drop_limit.sh
