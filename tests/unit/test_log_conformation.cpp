@@ -15,35 +15,17 @@
 #include "engine/laws/oldroyd_b.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
+#include "tests/support/polymer.hpp"
 #include "tests/support/scenes.hpp"
 
 using namespace sph;
+using namespace sph::polymer_tests;
 
 namespace {
 
-constexpr double kEtaS = 0.1, kEtaP = 1.0, kLambda = 5.0;  // the Waters & King case's (Pa s, s)
 constexpr double kModulus = kEtaP / kLambda;                // G (Pa)
 const LogConformationLaw kLaw{kEtaS, kEtaP, kLambda};
 const OldroydBLaw kPlainLaw{kEtaS, kEtaP, kLambda};
-
-template <int D>
-using Mat = Eigen::Matrix<double, D, D>;
-
-/// One fluid particle and one wall particle with the fields of the given polymer form, at rest.
-template <int D>
-ParticleStore<D> twoParticles(bool logForm = true) {
-  ParticleStore<D> s;
-  s.resize(1, 1, 0);
-  s.activate(Field::Stress);
-  if (logForm)
-    for (Field f : {Field::LogConformation, Field::LogConformationPred, Field::LogConformationRate}) s.activate(f);
-  else
-    for (Field f : {Field::PolymerStress, Field::PolymerStressPred, Field::PolymerStressRate}) s.activate(f);
-  s.m().setOnes();
-  s.rho().setOnes();
-  s.rhoPred().setOnes();
-  return s;
-}
 
 template <int D>
 Mat<D> packed(std::span<const Eigen::ArrayXd> columns, Eigen::Index i) {
@@ -82,33 +64,6 @@ Mat<D> polymerStress(const ParticleStore<D>& s, Eigen::Index i) {
   return polymerStressOfLogConformation<D>(packed<D>(s.psi(), i), kModulus);
 }
 
-/// The leapfrog from rest (or from the store's state) to t_s in `steps` steps, with the law between
-/// its two half kicks as the step table has it, at the velocity gradient L(t) of the force
-/// evaluation's time; particle 0 is fluid, particle 1 a wall particle given the same L.
-template <int D, class Law>
-void integrate(ParticleStore<D>& s, const Law& law, const std::function<Mat<D>(double)>& L, double t_s, int steps) {
-  LeapfrogIntegrator<D> integrator;
-  const double dt = t_s / steps;
-  const auto forces = [&](double t) {
-    law.apply(s, 0, L(t));
-    law.apply(s, 1, L(t));  // the wall particle, as wall_stress.hpp hands it its one-sided L
-  };
-  forces(0.0);
-  for (int n = 0; n < steps; ++n) {
-    integrator.kickDrift(s, dt);
-    forces((n + 1) * dt);
-    integrator.kick(s, dt);
-  }
-}
-
-/// Simple shear v_x = rate y: L_xy = rate.
-template <int D>
-Mat<D> simpleShear(double rate_1s) {
-  Mat<D> L = Mat<D>::Zero();
-  L(0, 1) = rate_1s;
-  return L;
-}
-
 template <class T>
 class LogConformation : public ::testing::Test {};
 using Dims = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
@@ -142,7 +97,7 @@ TYPED_TEST(LogConformation, RateIsTheUpperConvectedRateOfLogC) {
   };
   for (const auto& [label, c] : cases) {
     SCOPED_TRACE(label);
-    ParticleStore<D> s = twoParticles<D>();
+    ParticleStore<D> s = twoParticles<D>(true);
     setPacked<D>(s.psiPred(), 0, logOf<D>(c));
     kLaw.apply(s, 0, L);
     const Mat<D> rate = packed<D>(s.dpsidt(), 0);
@@ -165,7 +120,7 @@ TYPED_TEST(LogConformation, RateIsTheUpperConvectedRateOfLogC) {
 
 TYPED_TEST(LogConformation, SteadySimpleShearHasNoRateAndTheViscometricStress) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(true);
   const double g = 0.7;  // 1/s: Wi = lambda g = 3.5, c_xx = 1 + 2 Wi^2 = 25.5
   // The steady UCM state: tau_xy = eta_p g, N1 = tau_xx - tau_yy = 2 eta_p lambda g^2.
   Mat<D> c = Mat<D>::Identity();
@@ -185,7 +140,7 @@ TYPED_TEST(LogConformation, SteadySimpleShearHasNoRateAndTheViscometricStress) {
 
 TYPED_TEST(LogConformation, AtRestTheStressRelaxesAtOneOverLambda) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(true);
   Mat<D> tau0;  // a polymer stress with every component, c = I + tau0 / G positive definite
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) tau0(a, b) = a == b ? 0.5 + 0.3 * a : 0.1 * (a + b);
@@ -215,12 +170,10 @@ TYPED_TEST(LogConformation, AtRestTheStressRelaxesAtOneOverLambda) {
 TYPED_TEST(LogConformation, StartUpOfSimpleShearConvergesAtSecondOrder) {
   constexpr int D = TypeParam::value;
   const double g = 2.0, t = 1.5 * kLambda;  // Wi = lambda g = 10: tau_xx is 20x tau_xy at the end
-  // UCM from rest: tau_xy = eta_p g (1 - e^-t/l), tau_xx = 2 eta_p l g^2 (1 - e^-t/l (1 + t/l)).
-  const double e = std::exp(-t / kLambda);
-  const double xyExact = kEtaP * g * (1.0 - e), xxExact = 2.0 * kEtaP * kLambda * g * g * (1.0 - e * (1.0 + t / kLambda));
+  const auto [xyExact, xxExact] = startUpShear(g, t);
   double previous = 0.0;
   for (const int steps : {100, 200, 400}) {
-    ParticleStore<D> s = twoParticles<D>();
+    ParticleStore<D> s = twoParticles<D>(true);
     integrate<D>(s, kLaw, [&](double) { return simpleShear<D>(g); }, t, steps);
     const Mat<D> tauP = polymerStress<D>(s, 0);
     const double errXy = std::abs(tauP(0, 1) / xyExact - 1.0), errXx = std::abs(tauP(0, 0) / xxExact - 1.0);
@@ -261,7 +214,7 @@ TYPED_TEST(LogConformation, PlanarExtensionApproachesTheSteadyStress) {
   };
   // On the way (t = 5 lambda, c_xx at 3.6 of its final 5): Heun's second-order error at
   // dt = lambda / 10, measured 5e-4 (tau_xx) and 1.5e-5 (tau_yy, which settles 9x faster).
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(true);
   integrate<D>(s, kLaw, [&](double) { return L; }, 5.0 * kLambda, 50);
   const auto [xx5, yy5] = exact(5.0 * kLambda);
   EXPECT_NEAR(polymerStress<D>(s, 0)(0, 0), xx5, 1e-3 * xx5);
@@ -314,7 +267,7 @@ TYPED_TEST(LogConformation, BothFormsGiveTheSameStressOnTheSameVelocityHistory) 
 
 TYPED_TEST(LogConformation, AWallWithoutGradientCarriesNoStress) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(true);
   for (int k = 0; k < ParticleStore<D>::kStressComponents; ++k)
     s.psi()[k][1] = s.psiPred()[k][1] = s.dpsidt()[k][1] = s.tau()[k][1] = 3.0;
   kLaw.applyWithoutGradient(s, 1);

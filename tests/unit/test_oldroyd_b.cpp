@@ -12,61 +12,21 @@
 #include "engine/laws/oldroyd_b.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
+#include "tests/support/polymer.hpp"
 #include "tests/support/scenes.hpp"
 
 using namespace sph;
+using namespace sph::polymer_tests;
 
 namespace {
 
-constexpr double kEtaS = 0.1, kEtaP = 1.0, kLambda = 5.0;  // the Waters & King case's (Pa s, s)
 const OldroydBLaw kLaw{kEtaS, kEtaP, kLambda};
 
-/// One fluid particle and one wall particle with the polymer fields, at rest.
-template <int D>
-ParticleStore<D> twoParticles() {
-  ParticleStore<D> s;
-  s.resize(1, 1, 0);
-  for (Field f : {Field::Stress, Field::PolymerStress, Field::PolymerStressPred, Field::PolymerStressRate})
-    s.activate(f);
-  s.m().setOnes();
-  s.rho().setOnes();
-  s.rhoPred().setOnes();
-  return s;
-}
-
-/// Simple shear v_x = rate y: L_xy = rate.
-template <int D>
-Eigen::Matrix<double, D, D> simpleShear(double rate_1s) {
-  Eigen::Matrix<double, D, D> L = Eigen::Matrix<double, D, D>::Zero();
-  L(0, 1) = rate_1s;
-  return L;
-}
-
-/// tau_p(t) in start-up of simple shear from rest (UCM): tau_xy = eta_p g (1 - e^-t/l),
-/// tau_xx = 2 eta_p l g^2 (1 - e^-t/l (1 + t/l)), the rest 0.
-std::pair<double, double> startUpShear(double rate_1s, double t_s) {
-  const double e = std::exp(-t_s / kLambda);
-  return {kEtaP * rate_1s * (1.0 - e), 2.0 * kEtaP * kLambda * rate_1s * rate_1s * (1.0 - e * (1.0 + t_s / kLambda))};
-}
-
-/// Start-up of simple shear at `rate_1s` to t_s by the leapfrog with the law between its two half
-/// kicks (as the step table does); particle 0 is fluid, particle 1 a wall particle.
+/// Start-up of simple shear at `rate_1s` to t_s; particle 0 is fluid, particle 1 a wall particle.
 template <int D>
 ParticleStore<D> integrateShear(double rate_1s, double t_s, int steps) {
-  ParticleStore<D> s = twoParticles<D>();
-  LeapfrogIntegrator<D> integrator;
-  const double dt = t_s / steps;
-  const auto L = simpleShear<D>(rate_1s);
-  const auto forces = [&] {
-    kLaw.apply(s, 0, L);
-    kLaw.apply(s, 1, L);  // the wall particle, as wall_stress.hpp hands it its one-sided L
-  };
-  forces();
-  for (int n = 0; n < steps; ++n) {
-    integrator.kickDrift(s, dt);
-    forces();
-    integrator.kick(s, dt);
-  }
+  ParticleStore<D> s = twoParticles<D>(false);
+  integrate<D>(s, kLaw, [&](double) { return simpleShear<D>(rate_1s); }, t_s, steps);
   return s;
 }
 
@@ -79,7 +39,7 @@ TYPED_TEST_SUITE(OldroydB, Dims);
 
 TYPED_TEST(OldroydB, SteadySimpleShearHasNoRateAndTheViscometricStress) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(false);
   const double g = 0.7;  // 1/s
   // The steady UCM state: tau_xy = eta_p g, N1 = tau_xx - tau_yy = 2 eta_p lambda g^2.
   s.tauPPred()[symIndex<D>(0, 1)][0] = kEtaP * g;
@@ -95,7 +55,7 @@ TYPED_TEST(OldroydB, SteadySimpleShearHasNoRateAndTheViscometricStress) {
 
 TYPED_TEST(OldroydB, AtRestTheStressRelaxes) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(false);
   for (int k = 0; k < ParticleStore<D>::kStressComponents; ++k) s.tauPPred()[k][0] = 1.0 + k;
   kLaw.apply<D>(s, 0, Eigen::Matrix<double, D, D>::Zero());
   for (int k = 0; k < ParticleStore<D>::kStressComponents; ++k) {
@@ -133,7 +93,7 @@ TYPED_TEST(OldroydB, StartUpOfSimpleShearConvergesAtSecondOrder) {
 
 TYPED_TEST(OldroydB, AWallWithoutGradientCarriesNoStress) {
   constexpr int D = TypeParam::value;
-  ParticleStore<D> s = twoParticles<D>();
+  ParticleStore<D> s = twoParticles<D>(false);
   for (int k = 0; k < ParticleStore<D>::kStressComponents; ++k) {
     s.tauP()[k][1] = s.tauPPred()[k][1] = s.dtauPdt()[k][1] = s.tau()[k][1] = 3.0;
   }
