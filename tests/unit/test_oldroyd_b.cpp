@@ -74,8 +74,9 @@ TYPED_TEST(OldroydB, StartUpOfSimpleShearConvergesAtSecondOrder) {
     const double errXy = std::abs(s.tauP()[symIndex<D>(0, 1)][0] / xyExact - 1.0);
     const double errXx = std::abs(s.tauP()[symIndex<D>(0, 0)][0] / xxExact - 1.0);
     SCOPED_TRACE(::testing::Message() << steps << " steps: tau_xy error " << errXy << ", tau_xx error " << errXx);
-    // At dt = lambda / 13 the error is that of a second-order scheme's (dt / lambda)^2 ~ 0.6% or less.
-    EXPECT_LT(std::max(errXy, errXx), 6e-3);
+    // dt = lambda / 67 at 100 steps (measured error 4e-5): 1e-3 holds a second-order scheme and
+    // fails a first-order one, whose error is of order dt / lambda = 1.5e-2.
+    EXPECT_LT(std::max(errXy, errXx), 1e-3);
     // Halving dt divides the error by about 4 (3 to 5 allows the higher-order terms at 100 steps).
     if (previous > 0.0) {
       EXPECT_GT(previous / errXx, 3.0);
