@@ -266,9 +266,8 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
     const double scale = settings.physics.relaxationTime_s / settings.physics.polymerViscosity_Pas;
     double lowest = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
-      Eigen::Matrix<double, D, D> c = Eigen::Matrix<double, D, D>::Identity();
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) c(a, b) += scale * s.tauP()[symIndex<D>(a, b)][i];
+      const Eigen::Matrix<double, D, D> c =
+          Eigen::Matrix<double, D, D>::Identity() + scale * symmetricAt<D>(s.tauP(), i);
       const double least = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(c, Eigen::EigenvaluesOnly)
                                .eigenvalues()(0);
       if (least <= 0.0) {

@@ -18,6 +18,16 @@
 
 namespace sph {
 
+/// Entry i of a symmetric-tensor field packed by symIndex (one column per component) as a D x D
+/// matrix: the one unpacking the laws, passes and writers share.
+template <int D, class Columns>
+Eigen::Matrix<double, D, D> symmetricAt(const Columns& columns, Eigen::Index i) {
+  Eigen::Matrix<double, D, D> m;
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) m(a, b) = columns[static_cast<std::size_t>(symIndex<D>(a, b))][i];
+  return m;
+}
+
 enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2 };
 
 /// A contiguous range of particle indices [begin, end).

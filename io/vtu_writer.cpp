@@ -163,10 +163,8 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
     derivedTauP->SetNumberOfComponents(6);
     derivedTauP->SetNumberOfTuples(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      Eigen::Matrix<double, D, D> Psi;
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) Psi(a, b) = psi[static_cast<std::size_t>(symIndex<D>(a, b))][i];
-      const Eigen::Matrix<double, D, D> tauP = polymerStressOfLogConformation<D>(Psi, frame.polymerModulus_Pa);
+      const Eigen::Matrix<double, D, D> tauP =
+          polymerStressOfLogConformation<D>(symmetricAt<D>(psi, i), frame.polymerModulus_Pa);
       for (int k = 0; k < 6; ++k) {
         const int a = kVtkTensorPairs[k][0], b = kVtkTensorPairs[k][1];
         derivedTauP->SetComponent(i, k, a < D && b < D ? tauP(a, b) : 0.0);

@@ -80,11 +80,7 @@ struct LogConformationLaw {
   template <int D>
   void apply(ParticleStore<D>& s, Eigen::Index i, const Eigen::Matrix<double, D, D>& L) const {
     using Mat = Eigen::Matrix<double, D, D>;
-    auto psiPred = s.psiPred();
-    Mat Psi;
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) Psi(a, b) = psiPred[symIndex<D>(a, b)][i];
-    const auto eig = eigenOfLogConformation<D>(Psi);
+    const auto eig = eigenOfLogConformation<D>(symmetricAt<D>(s.psiPred(), i));
     const Mat& R = eig.eigenvectors();
     const auto& psi = eig.eigenvalues();
     const Mat M = R.transpose() * L * R;

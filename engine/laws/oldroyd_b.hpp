@@ -39,10 +39,7 @@ struct OldroydBLaw {
   template <int D>
   void apply(ParticleStore<D>& s, Eigen::Index i, const Eigen::Matrix<double, D, D>& L) const {
     using Mat = Eigen::Matrix<double, D, D>;
-    auto tauP = s.tauPPred();
-    Mat T;
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) T(a, b) = tauP[symIndex<D>(a, b)][i];
+    const Mat T = symmetricAt<D>(s.tauPPred(), i);
     const double inverseLambda = 1.0 / relaxationTime_s;
     const Mat strain = L + L.transpose();  // L + L^T
     const Mat rate = L * T + T * L.transpose() - inverseLambda * T + (polymerViscosity_Pas * inverseLambda) * strain;

@@ -42,9 +42,7 @@ struct ArtificialStressWeight {
 template <int D>
 inline void artificialStressOf(ParticleStore<D>& s, Eigen::Index i, double epsilon) {
   using Mat = Eigen::Matrix<double, D, D>;
-  Mat sigma;
-  for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b) sigma(a, b) = s.tau()[symIndex<D>(a, b)][i] - (a == b ? s.p()[i] : 0.0);
+  const Mat sigma = symmetricAt<D>(s.tau(), i) - s.p()[i] * Mat::Identity();
   Eigen::SelfAdjointEigenSolver<Mat> eig;
   eig.computeDirect(sigma);
   const double rho = s.rhoPred()[i];

@@ -67,14 +67,14 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
              st.physics.soundSpeed_ms, st.physics.viscosity_Pas);
   if (const PhysicsSettings& ph = st.physics; ph.polymerViscosity_Pas > 0.0) {
     // Wi against the case's reference time: the flow's own time scale (cases/README.md, [case]).
+    const bool logForm = ph.polymerForm == PolymerForm::LogConformation;
     fmt::print(out,
                "  Oldroyd-B polymer{}: eta_p = {} Pa s, lambda = {} s, beta = eta_s / (eta_s + eta_p) = {:.4g}, "
                "Wi = lambda / reference_time = {:.4g}, elastic wave speed c_e = {:.4g} m/s\n",
-               ph.polymerForm == PolymerForm::LogConformation ? " (log-conformation form)" : "",
+               logForm ? " (log-conformation form)" : "",
                ph.polymerViscosity_Pas, ph.relaxationTime_s,
                ph.viscosity_Pas / (ph.viscosity_Pas + ph.polymerViscosity_Pas),
                ph.relaxationTime_s / c.referenceTime_s, elasticWaveSpeed(ph));
-    const bool logForm = ph.polymerForm == PolymerForm::LogConformation;
     const double stableWi = logForm ? kLogConformationStableWeissenberg : kStressFormStableWeissenberg;
     if (const double wi = ph.relaxationTime_s / c.referenceTime_s; wi > stableWi)
       fmt::print(stderr,

@@ -28,14 +28,6 @@ const LogConformationLaw kLaw{kEtaS, kEtaP, kLambda};
 const OldroydBLaw kPlainLaw{kEtaS, kEtaP, kLambda};
 
 template <int D>
-Mat<D> packed(std::span<const Eigen::ArrayXd> columns, Eigen::Index i) {
-  Mat<D> m;
-  for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b) m(a, b) = columns[symIndex<D>(a, b)][i];
-  return m;
-}
-
-template <int D>
 void setPacked(std::span<Eigen::ArrayXd> columns, Eigen::Index i, const Mat<D>& m) {
   for (int a = 0; a < D; ++a)
     for (int b = a; b < D; ++b) columns[symIndex<D>(a, b)][i] = m(a, b);
@@ -60,8 +52,8 @@ double maxAbs(const Mat<D>& m) {
 /// tau_p of particle i, whichever form the store carries.
 template <int D>
 Mat<D> polymerStress(const ParticleStore<D>& s, Eigen::Index i) {
-  if (s.isActive(Field::PolymerStress)) return packed<D>(s.tauP(), i);
-  return polymerStressOfLogConformation<D>(packed<D>(s.psi(), i), kModulus);
+  if (s.isActive(Field::PolymerStress)) return symmetricAt<D>(s.tauP(), i);
+  return polymerStressOfLogConformation<D>(symmetricAt<D>(s.psi(), i), kModulus);
 }
 
 template <class T>
@@ -100,7 +92,7 @@ TYPED_TEST(LogConformation, RateIsTheUpperConvectedRateOfLogC) {
     ParticleStore<D> s = twoParticles<D>(true);
     setPacked<D>(s.psiPred(), 0, logOf<D>(c));
     kLaw.apply(s, 0, L);
-    const Mat<D> rate = packed<D>(s.dpsidt(), 0);
+    const Mat<D> rate = symmetricAt<D>(s.dpsidt(), 0);
     const Mat<D> dc = L * c + c * L.transpose() - (c - Mat<D>::Identity()) / kLambda;
     // The step: 1e-5 of the relative rate c^-1/2 dc c^-1/2, so the difference's truncation error
     // (t^2 / 6 of the third derivative) is about 1e-10 of the rate; its round-off, that of log c
@@ -112,7 +104,7 @@ TYPED_TEST(LogConformation, RateIsTheUpperConvectedRateOfLogC) {
     const Mat<D> expected = (logOf<D>(c + t * dc) - logOf<D>(c - t * dc)) / (2.0 * t);
     EXPECT_LT(maxAbs<D>(rate - expected), 1e-8 * maxAbs<D>(expected)) << "rate\n" << rate << "\nexpected\n" << expected;
     // ... and tau = eta_s (L + L^T) + G (c - I), to round-off (measured 5e-16).
-    const Mat<D> tau = packed<D>(s.tau(), 0);
+    const Mat<D> tau = symmetricAt<D>(s.tau(), 0);
     const Mat<D> tauExpected = kEtaS * (L + L.transpose()) + kModulus * (c - Mat<D>::Identity());
     EXPECT_LT(maxAbs<D>(tau - tauExpected), 1e-12 * maxAbs<D>(tauExpected));
   }
@@ -145,7 +137,7 @@ TYPED_TEST(LogConformation, AtRestTheStressRelaxesAtOneOverLambda) {
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) tau0(a, b) = a == b ? 0.5 + 0.3 * a : 0.1 * (a + b);
   setPacked<D>(s.psi(), 0, logOf<D>(Mat<D>(Mat<D>::Identity() + tau0 / kModulus)));
-  setPacked<D>(s.psiPred(), 0, packed<D>(s.psi(), 0));
+  setPacked<D>(s.psiPred(), 0, symmetricAt<D>(s.psi(), 0));
   const auto rest = [](double) { return Mat<D>::Zero().eval(); };
   // tau_p(t) = tau_p(0) e^{-t / lambda}: at dt = lambda / 20 to Heun's (dt / lambda)^2 / 2 of
   // tau_p(t) = e^-3 tau_p(0), 6e-5 of tau_p(0) (measured 5.5e-5 in 2D), so 1e-4; 4x closer at dt / 2.
@@ -164,7 +156,7 @@ TYPED_TEST(LogConformation, AtRestTheStressRelaxesAtOneOverLambda) {
   }
   // Psi -> 0: after 40 lambda, c - I is e^-40 ~ 4e-18 of where it started.
   integrate<D>(s, kLaw, rest, 40.0 * kLambda, 800);
-  EXPECT_LT(maxAbs<D>(packed<D>(s.psi(), 0)), 1e-15);
+  EXPECT_LT(maxAbs<D>(symmetricAt<D>(s.psi(), 0)), 1e-15);
 }
 
 TYPED_TEST(LogConformation, StartUpOfSimpleShearConvergesAtSecondOrder) {
