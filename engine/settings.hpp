@@ -46,6 +46,7 @@ struct PhysicsSettings {
   double slipLength_m = 0.0;         ///< Navier slip length at the walls (passes/wall_slip.hpp); 0 = no-slip, the paper's
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
   double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
+  double surfaceTension_Nm = 0.0;     ///< sigma of the free surface (passes/surface_tension.hpp); 0 = off
 };
 
 struct NumericsSettings {

@@ -13,6 +13,9 @@
 #include "engine/passes/artificial_stress.hpp"
 #include "engine/passes/equation_of_state.hpp"
 #include "engine/passes/hydro.hpp"
+#include "engine/passes/surface_curvature.hpp"
+#include "engine/passes/surface_normal.hpp"
+#include "engine/passes/surface_tension.hpp"
 #include "engine/passes/transport_stress.hpp"
 #include "engine/passes/transport_velocity.hpp"
 #include "engine/passes/velocity_gradient.hpp"
@@ -169,6 +172,13 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
       {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, wallActivity_, kernel); },
        "", {Field::NoSlipVelocity}},
       {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
+      // After the hydro sweep, which sets dv/dt: the surface force adds to it.
+      {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, *cells_, kernel); },
+       "", {Field::ColourGradient, Field::SurfaceFlag}},
+      {"surface_curvature", sc.surfaceTension, true,
+       [this, kernel](double) { surfaceCurvaturePass(store_, *cells_, kernel); }, "", {Field::Curvature}},
+      {"surface_tension", sc.surfaceTension, true,
+       [this, kernel](double) { surfaceTensionPass(store_, *cells_, kernel, settings_.physics.surfaceTension_Nm); }},
       // Reads this drift's shift: before the new a~.
       {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
       {"transport_acceleration", sc.transportVelocity, true,

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace sph {
 
-double StepLimits::min() const { return std::min({cfl_s, viscous_s, force_s, elastic_s, relaxation_s}); }
+double StepLimits::min() const { return std::min({cfl_s, viscous_s, force_s, elastic_s, relaxation_s, capillary_s}); }
 
 const char* StepLimits::binding() const {
   const double m = min();
@@ -16,16 +17,19 @@ const char* StepLimits::binding() const {
   if (m == force_s) return "force";
   if (m == elastic_s) return "elastic";
   if (m == relaxation_s) return "relaxation";
+  if (m == capillary_s) return "capillary";
   return "cfl";
 }
 
 std::string StepLimits::describe() const {
-  char buf[300];
+  char buf[360];
   char polymer[120] = "";
+  char capillary[60] = "";
   if (std::isfinite(elastic_s) || std::isfinite(relaxation_s))
     std::snprintf(polymer, sizeof polymer, ", elastic %.3g s, relaxation %.3g s", elastic_s, relaxation_s);
-  std::snprintf(buf, sizeof buf, "cfl %.3g s, viscous %.3g s, force %.3g s%s (binding: %s)", cfl_s,
-                viscous_s, force_s, polymer, binding());
+  if (std::isfinite(capillary_s)) std::snprintf(capillary, sizeof capillary, ", capillary %.3g s", capillary_s);
+  std::snprintf(buf, sizeof buf, "cfl %.3g s, viscous %.3g s, force %.3g s%s%s (binding: %s)", cfl_s,
+                viscous_s, force_s, polymer, capillary, binding());
   return buf;
 }
 
@@ -48,6 +52,8 @@ StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
     lim.elastic_s = 0.25 * h / elasticWaveSpeed(ph);
     lim.relaxation_s = 0.5 * ph.relaxationTime_s;
   }
+  if (ph.surfaceTension_Nm > 0.0)
+    lim.capillary_s = 0.25 * std::sqrt(ph.density_kgm3 * h * h * h / (2.0 * std::numbers::pi * ph.surfaceTension_Nm));
   return lim;
 }
 

@@ -9,6 +9,8 @@
 /// number k have rates with product nu_0 k^2 / lambda and sum nu_s k^2 + 1/lambda. For
 /// lambda > h^2 / nu_p the fast modes are waves at c_e; below it, one mode relaxes at 1/lambda.
 /// (nu here is the solvent's: the polymer's viscous limit 0.125 h^2/nu_p is implied by the two.)
+/// With surface tension sigma also the capillary wave's limit (Brackbill, Kothe & Zemach 1992;
+/// Morris 2000, eq. 33), dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma)).
 #include <limits>
 #include <string>
 
@@ -23,11 +25,13 @@ struct StepLimits {
   double force_s = std::numeric_limits<double>::infinity();    ///< 0.25 sqrt(h/a_max)
   double elastic_s = std::numeric_limits<double>::infinity();  ///< 0.25 h/c_e (polymer only)
   double relaxation_s = std::numeric_limits<double>::infinity(); ///< lambda/2 (polymer only)
+  double capillary_s = std::numeric_limits<double>::infinity();  ///< 0.25 sqrt(rho0 h^3/(2 pi sigma)) (surface tension only)
 
   double min() const;
-  /// "cfl", "viscous", "force", "elastic" or "relaxation": the limit that binds.
+  /// "cfl", "viscous", "force", "elastic", "relaxation" or "capillary": the limit that binds.
   const char* binding() const;
-  /// One line: all the limits (the polymer's only with a polymer), with the binding one marked.
+  /// One line: all the limits (the polymer's only with a polymer, the capillary one only with
+  /// surface tension), with the binding one marked.
   std::string describe() const;
 };
 

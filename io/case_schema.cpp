@@ -191,6 +191,7 @@ class CaseValidator {
     p.computeEnergy = r.boolean("energy").value_or(true);
     // Molteni & Colagrossi's delta is about 0.1; above 1 the diffusion dominates the continuity equation.
     p.densityDiffusion = r.number("density_diffusion", "", Need::Optional, inClosedRange(0.0, 1.0)).value_or(0.0);
+    p.surfaceTension_Nm = r.number("surface_tension", "N/m", Need::Optional, kNonNegative).value_or(0.0);
     r.reportUnknown();
   }
 

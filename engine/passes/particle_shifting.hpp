@@ -43,6 +43,7 @@
 #include "engine/neighbour_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/passes/pair_terms_sum.hpp"
+#include "engine/passes/surface_normal.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/reduction.hpp"
 
@@ -52,7 +53,7 @@ template <int D>
 class ParticleShifting {
  public:
   static constexpr double kTensileR = 0.2;          ///< R of the tensile term (Monaghan 2000)
-  static constexpr double kSurfaceDivR = 0.75;      ///< div r / D below this: free surface
+  static constexpr double kSurfaceDivR = kFreeSurfaceDivR;  ///< div r / D below this: free surface
   static constexpr double kSplashDivR = 0.4;        ///< div r / D below this: no shift at all
   static constexpr double kMaxShiftOverDx = 0.1;    ///< cap on |dr| per step
 

@@ -297,6 +297,13 @@ def drop_width_levels():
     return np.array(T), np.array(coarse), np.array(fine)
 
 
+# --- Laplace pressure ---------------------------------------------------------------------------------------
+def laplace_pressure(sigma, R, dimension):
+    """p_inside - p_outside of a static drop of radius R held by surface tension sigma (Young-Laplace):
+    sigma / R for a disc (2D), 2 sigma / R for a sphere (3D)."""
+    return (1.0 if dimension == 2 else 2.0) * sigma / R
+
+
 # --- Self-check -------------------------------------------------------------------------------------------
 def _half_digit(printed):
     """Half a unit of the last printed digit of a number written as a string."""

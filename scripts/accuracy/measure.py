@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 scripts/accuracy/measure.py CASE RUN_DIR [--check METRIC<=TOL|METRIC>=TOL ...] [--json]
 
 CASE is one of: hydrostatic, poiseuille, couette, oldroyd_b_poiseuille, poiseuille_slip, taylor_green, elliptical_drop, dam_break,
-drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
+laplace_disc, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
 fails the command (exit 1) when the metric is above (<=) or below (>=) its bound or not finite.
 """
 import argparse
@@ -197,6 +197,48 @@ def elliptical_drop(run_dir):
         "a_extent_error": abs(0.5 * np.ptp(last.x[fl, 0]) - a) / a,  # outermost centres, for comparison
         "b_extent_error": abs(0.5 * np.ptp(last.x[fl, 1]) - b) / b,
         "area_change": abs(area1 - area0) / area0,
+    }
+
+
+def laplace_disc(run_dir, settled_fraction=0.25):
+    """The static drop's inside pressure against the Laplace pressure (analytic.laplace_pressure):
+    in each frame of the last quarter of the run, the mean pressure of the fluid particles within
+    half the radius of the drop's centroid, averaged over those frames. R is the drop's own radius
+    in each frame, sqrt(sum m/rho / pi) (2D) or cbrt(3 sum m/rho / (4 pi)), not the case's (they differ
+    by the compression, a few 0.1%). p_outside = 0: the Tait pressure of the free surface."""
+    case = run_case(run_dir)
+    dim = case["case"]["dimension"]
+    sigma = case["physics"]["surface_tension"]
+    all_frames = frames(run_dir)
+    t_end = all_frames[-1].time
+    late = [f for f in all_frames if f.time >= (1.0 - settled_fraction) * t_end]
+    inner, exact, kappa_surface = [], [], []
+    for f in late:
+        fl = f.fluid()
+        x = f.x[fl, :dim]
+        vol = f.arrays["mass"][fl] / f.arrays["density"][fl]
+        centre = np.sum(vol[:, None] * x, axis=0) / np.sum(vol)
+        R = math.sqrt(np.sum(vol) / math.pi) if dim == 2 else (3.0 * np.sum(vol) / (4.0 * math.pi)) ** (1.0 / 3.0)
+        r = np.linalg.norm(x - centre, axis=1)
+        p = f.arrays["pressure"][fl]
+        inner.append(float(np.mean(p[r < 0.5 * R])))
+        exact.append(analytic.laplace_pressure(sigma, R, dim))
+        flag = f.arrays["surface_flag"][fl] > 0.5
+        kappa_surface.append(float(np.mean(f.arrays["curvature"][fl][flag]) * R / (dim - 1)))
+    p_mean, p_exact = float(np.mean(inner)), float(np.mean(exact))
+    nominal = analytic.laplace_pressure(sigma, case["fluid"][0]["radius"], dim)
+    return {
+        "t_end": t_end,
+        "frames_averaged": len(late),
+        "pressure_inner": p_mean,
+        "pressure_exact": p_exact,
+        "laplace_error": abs(p_mean - p_exact) / p_exact,
+        "laplace_signed_error": (p_mean - p_exact) / p_exact,
+        "laplace_error_nominal_radius": abs(p_mean - nominal) / nominal,
+        # How settled: the spread of the inner pressure over the averaged frames.
+        "pressure_spread": (max(inner) - min(inner)) / p_exact,
+        # The surface particles' mean curvature over the exact one (1/R in 2D, 2/R in 3D: as printed, / (D-1)).
+        "surface_curvature_over_exact": float(np.mean(kappa_surface)),
     }
 
 
@@ -487,6 +529,7 @@ CASES = {
     "taylor_green": taylor_green,
     "elliptical_drop": elliptical_drop,
     "dam_break": dam_break,
+    "laplace_disc": laplace_disc,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
     "drop_impact_oldroydb": drop_impact_oldroydb,

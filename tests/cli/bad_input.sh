@@ -42,6 +42,8 @@ expect lonely_polymer_form 2 'physics.polymer_form = "log_conformation": only ap
   "$sph" run "$drop" --set 'physics.polymer_form="log_conformation"' "${onto[@]}"
 expect unknown_polymer_form 2 'physics.polymer_form = "log": must be one of "stress", "log_conformation"' \
   "$sph" run "$src/cases/oldroyd_b_poiseuille.toml" --set 'physics.polymer_form="log"' "${onto[@]}"
+expect negative_surface_tension 2 "physics.surface_tension = -0.07 N/m: must be >= 0" \
+  "$sph" run "$drop" --set physics.surface_tension=-0.07 "${onto[@]}"
 expect existing_folder 2 "pass --force to overwrite" "$sph" run "$drop" "${quick[@]}" --out "$out/earlier"
 
 # A place nobody can create a folder in, root included (procfs).

@@ -393,6 +393,14 @@ TEST(CaseFileErrors, ArtificialStressNeedsTheStressForm) {
   EXPECT_TRUE(hasProblem(laplacian, {"numerics.artificial_stress = 0.2", "needs physics.viscous_form = \"stress_tensor\""}));
 }
 
+TEST(CaseFileErrors, SurfaceTension) {
+  const std::string with = edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\nsurface_tension = 0.07");
+  EXPECT_EQ(parseCase(with, "drop.toml").settings.physics.surfaceTension_Nm, 0.07);
+  EXPECT_EQ(parseCase(kDrop, "drop.toml").settings.physics.surfaceTension_Nm, 0.0);  // absent: off
+  const auto negative = errorOf(edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\nsurface_tension = -0.07"));
+  EXPECT_TRUE(hasProblem(negative, {"physics.surface_tension = -0.07 N/m: must be >= 0"}));
+}
+
 TEST(CaseFileErrors, BadDt) {
   const auto e = errorOf(edited(kDrop, "dt = \"auto\"", "dt = -0.1"));
   EXPECT_TRUE(hasProblem(e, {"time.dt = -0.1 s: must be \"auto\" or a number > 0"}));

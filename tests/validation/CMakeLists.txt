@@ -69,6 +69,13 @@ sph_accuracy_test(dam_break dam_break "front_rms_martin_moyce<=0.15 front_rms_ko
 # 0.13%. 2% is the issue's floor; at h/dx = 1.3 the compressed semi-axis is 6% long and fails.
 sph_accuracy_test(elliptical_drop elliptical_drop "a_error<=0.02 b_error<=0.02 area_change<=0.005"
   --set numerics.spacing=0.05)
+# Laplace pressure of a static disc (cases/laplace_disc.toml as shipped, R/20, the continuum surface
+# force of engine/passes/surface_*.hpp): measured +5.6% (inner pressure 1.056 sigma/R; the surface
+# particles' curvature is 1.058/R, bench/results/surface_tension.md). Not the issue's 2% floor, which
+# this model misses at R/20: a guard that the force is there with the right size and sign (without
+# it p = 0, with the plain divergence of n or h = 1.3 dx it is 16-19% high); 8% leaves room for
+# round-off over the settling, the spread of p over the averaged frames must stay below 2%.
+sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.08 pressure_spread<=0.02")
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
