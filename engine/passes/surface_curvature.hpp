@@ -34,6 +34,8 @@ namespace sph {
 
 /// |grad c| h above this: a reliable normal.
 inline constexpr double kReliableNormal = 0.1;
+/// A drop radius under this many spacings: `sph` warns that its curvature is not resolved (issue 19).
+inline constexpr double kMinResolvedRadius_dx = 5.0;
 
 template <int D, class Kernel>
 void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "engine/passes/surface_curvature.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/laws/log_conformation.hpp"
 #include "engine/laws/oldroyd_b.hpp"
@@ -82,6 +83,17 @@ void printScene(const CaseFile& c, const Simulation<D>& sim, std::FILE* out) {
                  "the planar visco-elastic drop to its end with the {} form (bench/results/stability_weissenberg.md): "
                  "the particle arrangement may break up (the tensile instability)\n",
                  wi, stableWi, logForm ? "log-conformation" : "plain stress");
+  }
+  if (const double sigma = st.physics.surfaceTension_Nm; sigma > 0.0) {
+    // Under 5 spacings the surface layer (two rows) is a large part of the radius: on the Laplace
+    // disc the curvature is 12% high at R/10 already (bench/results/surface_tension.md).
+    for (std::size_t k = 0; k < st.fluids.size(); ++k)
+      if (const FluidBlock& b = st.fluids[k];
+          b.shape == FluidBlock::Shape::Ball && b.radius_m < kMinResolvedRadius_dx * st.numerics.spacing_m)
+        fmt::print(stderr,
+                   "warning: fluid[{}] radius = {} m is {:.3g} spacings, under {}: its surface curvature is not "
+                   "resolved (physics.surface_tension)\n",
+                   k, b.radius_m, b.radius_m / st.numerics.spacing_m, kMinResolvedRadius_dx);
   }
   fmt::print(out, "  time-step limits: {}\n", lim.describe());
   fmt::print(out, "  dt = {:.4g} s ({}), end = {} s: about {} steps\n", dt,

@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 scripts/accuracy/measure.py CASE RUN_DIR [--check METRIC<=TOL|METRIC>=TOL ...] [--json]
 
 CASE is one of: hydrostatic, poiseuille, couette, oldroyd_b_poiseuille, poiseuille_slip, taylor_green, elliptical_drop, dam_break,
-laplace_disc, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
+laplace_disc, square_to_circle, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
 fails the command (exit 1) when the metric is above (<=) or below (>=) its bound or not finite.
 """
 import argparse
@@ -200,6 +200,16 @@ def elliptical_drop(run_dir):
     }
 
 
+def _drop_centre_and_radius(f, dim):
+    """A free drop's fluid positions, volumes, centroid and the radius of a disc (sphere) of its volume."""
+    fl = f.fluid()
+    x = f.x[fl, :dim]
+    vol = f.arrays["mass"][fl] / f.arrays["density"][fl]
+    centre = np.sum(vol[:, None] * x, axis=0) / np.sum(vol)
+    R = math.sqrt(np.sum(vol) / math.pi) if dim == 2 else (3.0 * np.sum(vol) / (4.0 * math.pi)) ** (1.0 / 3.0)
+    return fl, x, centre, R
+
+
 def laplace_disc(run_dir, settled_fraction=0.25):
     """The static drop's inside pressure against the Laplace pressure (analytic.laplace_pressure):
     in each frame of the last quarter of the run, the mean pressure of the fluid particles within
@@ -214,11 +224,7 @@ def laplace_disc(run_dir, settled_fraction=0.25):
     late = [f for f in all_frames if f.time >= (1.0 - settled_fraction) * t_end]
     inner, exact, kappa_surface = [], [], []
     for f in late:
-        fl = f.fluid()
-        x = f.x[fl, :dim]
-        vol = f.arrays["mass"][fl] / f.arrays["density"][fl]
-        centre = np.sum(vol[:, None] * x, axis=0) / np.sum(vol)
-        R = math.sqrt(np.sum(vol) / math.pi) if dim == 2 else (3.0 * np.sum(vol) / (4.0 * math.pi)) ** (1.0 / 3.0)
+        fl, x, centre, R = _drop_centre_and_radius(f, dim)
         r = np.linalg.norm(x - centre, axis=1)
         p = f.arrays["pressure"][fl]
         inner.append(float(np.mean(p[r < 0.5 * R])))
@@ -226,20 +232,40 @@ def laplace_disc(run_dir, settled_fraction=0.25):
         flag = f.arrays["surface_flag"][fl] > 0.5
         kappa_surface.append(float(np.mean(f.arrays["curvature"][fl][flag]) * R / (dim - 1)))
     p_mean, p_exact = float(np.mean(inner)), float(np.mean(exact))
-    nominal = analytic.laplace_pressure(sigma, case["fluid"][0]["radius"], dim)
-    return {
+    out = {
         "t_end": t_end,
         "frames_averaged": len(late),
         "pressure_inner": p_mean,
         "pressure_exact": p_exact,
         "laplace_error": abs(p_mean - p_exact) / p_exact,
         "laplace_signed_error": (p_mean - p_exact) / p_exact,
-        "laplace_error_nominal_radius": abs(p_mean - nominal) / nominal,
         # How settled: the spread of the inner pressure over the averaged frames.
         "pressure_spread": (max(inner) - min(inner)) / p_exact,
         # The surface particles' mean curvature over the exact one (1/R in 2D, 2/R in 3D: as printed, / (D-1)).
         "surface_curvature_over_exact": float(np.mean(kappa_surface)),
     }
+    if "radius" in case["fluid"][0]:
+        nominal = analytic.laplace_pressure(sigma, case["fluid"][0]["radius"], dim)
+        out["laplace_error_nominal_radius"] = abs(p_mean - nominal) / nominal
+    return out
+
+
+def square_to_circle(run_dir):
+    """A square patch relaxed by surface tension: how round it ends (the surface particles' distance
+    from the centroid, (max - min) / mean and std / mean, in the first and the last frame; a lattice
+    square starts at 0.39 and a lattice disc has about 2 dx / R) and its inner pressure as laplace_disc."""
+    case = run_case(run_dir)
+    dim = case["case"]["dimension"]
+    all_frames = frames(run_dir)
+    out = {}
+    for label, f in (("start", all_frames[0]), ("end", all_frames[-1])):
+        fl, x, centre, _ = _drop_centre_and_radius(f, dim)
+        flag = f.arrays["surface_flag"][fl] > 0.5
+        r = np.linalg.norm(x[flag] - centre, axis=1)
+        out[f"radius_spread_{label}"] = float(np.ptp(r) / np.mean(r))
+        out[f"radius_std_{label}"] = float(np.std(r) / np.mean(r))
+    out.update(laplace_disc(run_dir))
+    return out
 
 
 def dam_break(run_dir):
@@ -530,6 +556,7 @@ CASES = {
     "elliptical_drop": elliptical_drop,
     "dam_break": dam_break,
     "laplace_disc": laplace_disc,
+    "square_to_circle": square_to_circle,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
     "drop_impact_oldroydb": drop_impact_oldroydb,

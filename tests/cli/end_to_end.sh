@@ -56,4 +56,11 @@ info_err
 info_err --set physics.relaxation_time=0.06
 grep -q "warning: Wi = 3 is above 1, .* with the log-conformation form" "$out/wi.err" \
   || fail "info: no warning for the log form at Wi = 3"
+# With surface tension a drop radius under 5 spacings is warned of; the Laplace disc (R/20) is not.
+"$sph" info "$src/cases/laplace_disc.toml" > /dev/null 2> "$out/st.err" || fail "info laplace_disc failed"
+! grep -q "warning" "$out/st.err" || fail "info: a warning for the Laplace disc at R/20"
+"$sph" info "$src/cases/laplace_disc.toml" --set numerics.spacing=2.5e-4 > /dev/null 2> "$out/st.err" \
+  || fail "info laplace_disc at R/4 failed"
+grep -q "warning: fluid\[0\] radius = 0.001 m is 4 spacings, under 5: its surface curvature is not resolved" "$out/st.err" \
+  || fail "info: no warning for a disc of 4 spacings with surface tension"
 echo "end_to_end: OK"
