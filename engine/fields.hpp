@@ -31,7 +31,7 @@ enum class Field : int {
   Position, Velocity, VelocityPred, Acceleration, Pressure, Density, DensityPred, DensityRate, Mass,
   Energy, EnergyRate, Stress, NoSlipVelocity, TransportAcceleration, TransportShift,
   PolymerStress, PolymerStressPred, PolymerStressRate, LogConformation, LogConformationPred,
-  LogConformationRate, ArtificialStress, ColourGradient, SurfaceFlag, Curvature, Count
+  LogConformationRate, ArtificialStress, ColourGradient, SurfaceFlag, SurfaceNormal, Curvature, Count
 };
 inline constexpr int kFieldCount = static_cast<int>(Field::Count);
 /// The most components a field has (the 3D symmetric tensor).
@@ -80,6 +80,7 @@ inline constexpr std::array<FieldInfo, kFieldCount> kFields = {{
     {Field::ArtificialStress,     "artificial_stress",      Shape::SymTensor, Role::Derived,   true,  false, true,  "Pa m^6/kg^2"},
     {Field::ColourGradient,       "colour_gradient",        Shape::Vector,    Role::Derived,   true,  true, true,  "1/m"},
     {Field::SurfaceFlag,          "surface_flag",           Shape::Scalar,    Role::Derived,   true,  true,  true,  "1"},
+    {Field::SurfaceNormal,        "surface_normal",         Shape::Vector,    Role::Derived,   true,  false, true,  "1"},
     {Field::Curvature,            "curvature",              Shape::Scalar,    Role::Derived,   true,  true,  true,  "1/m"},
 }};
 

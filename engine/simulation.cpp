@@ -15,6 +15,7 @@
 #include "engine/passes/hydro.hpp"
 #include "engine/passes/surface_curvature.hpp"
 #include "engine/passes/surface_normal.hpp"
+#include "engine/passes/surface_normal_smoothing.hpp"
 #include "engine/passes/surface_tension.hpp"
 #include "engine/passes/transport_stress.hpp"
 #include "engine/passes/transport_velocity.hpp"
@@ -175,6 +176,8 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
       // After the hydro sweep, which sets dv/dt: the surface force adds to it.
       {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, *cells_, kernel); },
        "", {Field::ColourGradient, Field::SurfaceFlag}},
+      {"surface_normal_smoothing", sc.surfaceTension, true,
+       [this, kernel](double) { surfaceNormalSmoothingPass(store_, *cells_, kernel); }, "", {Field::SurfaceNormal}},
       {"surface_curvature", sc.surfaceTension, true,
        [this, kernel](double) { surfaceCurvaturePass(store_, *cells_, kernel); }, "", {Field::Curvature}},
       {"surface_tension", sc.surfaceTension, true,

@@ -1,7 +1,8 @@
 #pragma once
 /// @file surface_curvature.hpp
 /// @brief surfaceCurvaturePass: the curvature kappa = div n of the free surface at its particles
-/// (surface_flag), from the unit normals of surface_normal.hpp (physics.surface_tension > 0).
+/// (surface_flag), from the smoothed unit normals of surface_normal_smoothing.hpp
+/// (physics.surface_tension > 0).
 ///
 ///   kappa_i = tr(J_i) - n_i . J_i n_i,  J_i = G_i M_i^-1 (J_ab = dn_a/dx_b),
 ///   G_i = sum_j V_j (n_j - n_i) (x) grad_i W_ij,  M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij:
@@ -9,18 +10,16 @@
 /// divergence (I - n n) : J. For a unit normal field n . dn/dn = 0, so the term taken off is the
 /// error only: along the normal the layer is two rows thin and M small, and M^-1 amplifies the
 /// tilt of the second row's normals (measured on cases/laplace_disc.toml at R/20, h = 1.3 dx: the
-/// surface particles' mean kappa R 1.19 with tr(J) alone, 1.16 with it taken off). The sums run over the
-/// fluid neighbours j with a reliable normal, |grad c_j| > kReliableNormal / h (as Morris 2000,
-/// section 3.2, with a threshold of our own: measured on the lattice disc of cases/laplace_disc.toml,
-/// h = 1.3 dx, |grad c| h is 0.26-0.66 on the surface row, 0.02-0.3 on the next and below 0.03 deeper,
-/// where its direction is noise: with Morris's 0.01 those particles' kappa reached 40/R). Why M over the
-/// same j: a particle at the surface sees about half a kernel of them, and the plain sum (M = I)
-/// would give about half the curvature; Adami, Hu & Adams 2010 (eq. 20) correct that with the
-/// scalar tr(M) / D, the matrix also corrects the layer's anisotropy. Where M is nearly singular
-/// (a particle with few reliable neighbours) the scalar correction D tr(G) / tr(M) is used.
+/// surface particles' mean kappa R 1.19 with tr(J) alone, 1.16 with it taken off). The sums run over
+/// the fluid neighbours j with a reliable normal (n_j != 0; as Morris 2000, section 3.2, with the
+/// threshold of surface_normal_smoothing.hpp). Why M over the same j: a particle at the surface
+/// sees about half a kernel of them, and the plain sum (M = I) would give about half the
+/// curvature; Adami, Hu & Adams 2010 (eq. 20) correct that with the scalar tr(M) / D, the matrix
+/// also corrects the layer's anisotropy. Where M is nearly singular (a particle with few reliable
+/// neighbours) the scalar correction D tr(G) / tr(M) is used.
 /// kappa > 0 on a convex surface (a disc of radius R: 1/R). Only the surface particles get one
 /// (0 elsewhere): the layer below takes theirs (surface_tension.hpp).
-/// Reads x, m, rhoPred, colour_gradient, surface_flag; writes curvature (fluid range).
+/// Reads x, m, rhoPred, surface_normal, surface_flag; writes curvature (fluid range).
 #include <Eigen/Dense>
 
 #include <array>
@@ -32,8 +31,6 @@
 
 namespace sph {
 
-/// |grad c| h above this: a reliable normal.
-inline constexpr double kReliableNormal = 0.1;
 /// A drop radius under this many spacings: `sph` warns that its curvature is not resolved (issue 19).
 inline constexpr double kMinResolvedRadius_dx = 5.0;
 
@@ -41,33 +38,29 @@ template <int D, class Kernel>
 void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
   using Mat = Eigen::Matrix<double, D, D>;
   const Eigen::Index n = s.nFluid;
-  const auto gradC = s.template column<Field::ColourGradient>();
+  const auto normal = s.template column<Field::SurfaceNormal>();
   const auto& flag = s.template column<Field::SurfaceFlag>();
   auto& kappa = s.template column<Field::Curvature>();
-  const double min2 = (kReliableNormal / kernel.h) * (kReliableNormal / kernel.h);
   // A full neighbourhood has M = I (det 1); below a tenth of a half-space's det (the velocity
   // gradient's rule, velocity_gradient.hpp) the matrix is not trusted.
   const double minDet = 0.1 / (1 << D);
-  const auto norm2 = [&](Eigen::Index j) {
-    double g2 = 0.0;
-    for (int d = 0; d < D; ++d) g2 += gradC[d][j] * gradC[d][j];
-    return g2;
+  const auto reliable = [&](Eigen::Index j) {
+    double n2 = 0.0;
+    for (int d = 0; d < D; ++d) n2 += normal[d][j] * normal[d][j];
+    return n2 > 0.0;
   };
 #pragma omp parallel for schedule(static) if (n >= kMinParallelNeighbour)
   for (Eigen::Index i = 0; i < n; ++i) {
     kappa[i] = 0.0;
-    const double gi2 = norm2(i);
-    if (!(flag[i] > 0.0 && gi2 > min2)) continue;
+    if (!(flag[i] > 0.0 && reliable(i))) continue;
     std::array<double, D> ni;
-    for (int d = 0; d < D; ++d) ni[d] = -gradC[d][i] / std::sqrt(gi2);
+    for (int d = 0; d < D; ++d) ni[d] = normal[d][i];
     Mat G = Mat::Zero(), M = Mat::Zero();
     cells.forEachFluidNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-      const double gj2 = norm2(j);
-      if (!(gj2 > min2)) return;
+      if (!reliable(j)) return;
       const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];
-      const double invG = 1.0 / std::sqrt(gj2);
       for (int a = 0; a < D; ++a) {
-        const double dn = -gradC[a][j] * invG - ni[a];
+        const double dn = normal[a][j] - ni[a];
         for (int b = 0; b < D; ++b) {
           G(a, b) += dn * x_ij[b] * f;
           M(a, b) -= x_ij[a] * x_ij[b] * f;

@@ -8,7 +8,8 @@
 /// none, so its SPH gradient (Morris 2000, eq. 17, with c_j = 1)
 ///   grad c_i = sum_j V_j grad_i W_ij,   V_j = m_j / rho_j
 /// vanishes in the bulk (full support) and points into the fluid where the kernel is cut by the
-/// surface; the outward unit normal is n_i = -grad c_i / |grad c_i|. It is not renormalised: the
+/// surface; the outward unit normal is n_i = -grad c_i / |grad c_i| (smoothed once by
+/// surface_normal_smoothing.hpp before the curvature is taken). It is not renormalised: the
 /// truncation it measures is the signal (a corrected gradient of a constant is zero everywhere).
 /// A particle is at the surface when div r_i = -sum_j V_j x_ij . grad_i W_ij < kFreeSurfaceDivR D
 /// (Lind et al. 2012), the criterion particle shifting uses too (particle_shifting.hpp).
