@@ -28,6 +28,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
+#include "engine/passes/velocity_gradient.hpp"
 
 namespace sph {
 
@@ -41,9 +42,6 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const K
   const auto normal = s.template column<Field::SurfaceNormal>();
   const auto& flag = s.template column<Field::SurfaceFlag>();
   auto& kappa = s.template column<Field::Curvature>();
-  // A full neighbourhood has M = I (det 1); below a tenth of a half-space's det (the velocity
-  // gradient's rule, velocity_gradient.hpp) the matrix is not trusted.
-  const double minDet = 0.1 / (1 << D);
   const auto reliable = [&](Eigen::Index j) {
     double n2 = 0.0;
     for (int d = 0; d < D; ++d) n2 += normal[d][j] * normal[d][j];
@@ -67,7 +65,7 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const K
         }
       }
     });
-    if (M.determinant() > minDet) {
+    if (M.determinant() > kMinRenormalisationDet<D>) {
       Eigen::Matrix<double, D, 1> nv;
       for (int d = 0; d < D; ++d) nv(d) = ni[d];
       const Mat J = G * M.inverse();  // J_ab = dn_a/dx_b

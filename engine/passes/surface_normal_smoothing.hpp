@@ -4,7 +4,7 @@
 /// (physics.surface_tension > 0; between surface_normal.hpp and surface_curvature.hpp):
 ///   n_i = N(V_i W(0) m_i + sum_j V_j W_ij m_j),  m_j = -grad c_j / |grad c_j|,  N(a) = a / |a|,
 /// the sums over the fluid particles with a reliable normal (|grad c| h > kReliableNormal,
-/// surface_curvature.hpp); n = 0 for the others.
+/// below); n = 0 for the others.
 /// Why: each particle's own normal tilts with the particle arrangement of the surface at the
 /// scale dx, and the curvature, its divergence over a layer two rows thin, takes that tilt in
 /// whole. Measured on the relaxed disc of cases/laplace_disc.toml (the same estimator offline,

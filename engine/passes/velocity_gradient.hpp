@@ -27,6 +27,12 @@
 
 namespace sph {
 
+/// Where a renormalisation matrix M = sum_j V_j (x_j - x_i) (x) grad_i W_ij (Bonet & Lok 1999) is
+/// trusted: above a tenth of a half-space's determinant (2^-D; a full neighbourhood has M = I, a
+/// flat wall's one-sided sum I/2). Below it the neighbours are too sparse to invert M.
+template <int D>
+inline constexpr double kMinRenormalisationDet = 0.1 / (1 << D);
+
 /// One pair's terms of k_i (and of L_i with the correction), each as it is added, so that the
 /// sums come out bit for bit the same whichever loop adds them (the visitor's, or the SIMD blocks').
 template <int D, bool kCorrect>
@@ -80,8 +86,6 @@ void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, con
   using Mat = Eigen::Matrix<double, D, D>;
   constexpr bool kCorrect = Correct::value;
   using Own = GradientSums<D, kCorrect>;
-  // A full neighbourhood has L = I (det 1); below a tenth of a half-space's det the fluid is too sparse.
-  const double minDet = 0.1 / (1 << D);
   const auto applyLaw = [&](Eigen::Index i, const Own& sums) {
     Mat L;  // the velocity gradient, L_ab = dv_a/dx_b
     for (int a = 0; a < D; ++a)
@@ -90,7 +94,7 @@ void velocityGradientPass(ParticleStore<D>& s, const Neighbours& neighbours, con
       Mat M;
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) M(a, b) = sums.L[a][b];
-      if (M.determinant() > minDet) L = (L * M.inverse()).eval();
+      if (M.determinant() > kMinRenormalisationDet<D>) L = (L * M.inverse()).eval();
     }
     law.apply(s, i, L);
   };

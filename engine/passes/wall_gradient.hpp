@@ -12,18 +12,15 @@
 
 #include "engine/cell_list.hpp"
 #include "engine/particle_store.hpp"
+#include "engine/passes/velocity_gradient.hpp"
 
 namespace sph {
-
-/// A flat wall has L = I/2 (det 2^-D); below a tenth of that the fluid is too sparse to trust.
-template <int D>
-inline constexpr double kWallMinDet = 0.1 / (1 << D);
 
 template <int D>
 struct WallGradientSums {
   Eigen::Matrix<double, D, D> k = Eigen::Matrix<double, D, D>::Zero(), L = Eigen::Matrix<double, D, D>::Zero();
   Eigen::Matrix<double, D, 1> c = Eigen::Matrix<double, D, 1>::Zero();
-  bool trusted() const { return L.determinant() > kWallMinDet<D>; }
+  bool trusted() const { return L.determinant() > kMinRenormalisationDet<D>; }
 };
 
 /// The sums for wall particle w, with v_w = wallVelocity[.][w]: the store's v (the wall's surface
