@@ -179,7 +179,10 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
       {"surface_normal_smoothing", sc.surfaceTension, true,
        [this, kernel](double) { surfaceNormalSmoothingPass(store_, *cells_, kernel); }, "", {Field::SurfaceNormal}},
       {"surface_curvature", sc.surfaceTension, true,
-       [this, kernel](double) { surfaceCurvaturePass(store_, *cells_, kernel); }, "", {Field::Curvature}},
+       [this, kernel, depth = sc.surfaceTension ? SurfaceDepth::forKernel<D>(kernel) : SurfaceDepth{}](double) {
+         surfaceCurvaturePass(store_, *cells_, kernel, depth);
+       },
+       "", {Field::Curvature}},
       {"surface_tension", sc.surfaceTension, true,
        [this, kernel](double) { surfaceTensionPass(store_, *cells_, kernel, settings_.physics.surfaceTension_Nm); }},
       // Reads this drift's shift: before the new a~.

@@ -19,6 +19,14 @@
 /// neighbours) the scalar correction D tr(G) / tr(M) is used.
 /// kappa > 0 on a convex surface (a disc of radius R: 1/R). Only the surface particles get one
 /// (0 elsewhere): the layer below takes theirs (surface_tension.hpp).
+/// The depth correction: div n at a particle a depth d below the surface is the curvature of the
+/// parallel surface through it, whose radii are the surface's less d (a disc: 1/(R - d) for
+/// 1/R), and the flagged particles sit half a spacing to a row and a half down. Each principal
+/// curvature k of the surface is k' / (1 + k' d) of the particle's k'; with only their sum known
+/// (the two taken equal in 3D) the surface's is kappa / (1 + kappa d / (D - 1)), d from the
+/// particle's Shepard sum (surface_depth.hpp; wall and dummy particles count as filled, as for
+/// the surface flag). Where 1 + kappa d / (D - 1) would fall below 1/2 (a concave corner whose
+/// radius is not above 2 d: under-resolved) the particle keeps its own kappa.
 /// Reads x, m, rhoPred, surface_normal, surface_flag; writes curvature (fluid range).
 #include <Eigen/Dense>
 
@@ -28,6 +36,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
+#include "engine/passes/surface_depth.hpp"
 #include "engine/passes/velocity_gradient.hpp"
 
 namespace sph {
@@ -36,7 +45,8 @@ namespace sph {
 inline constexpr double kMinResolvedRadius_dx = 5.0;
 
 template <int D, class Kernel>
-void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+                          const SurfaceDepth& depth) {
   using Mat = Eigen::Matrix<double, D, D>;
   const Eigen::Index n = s.nFluid;
   const auto normal = s.template column<Field::SurfaceNormal>();
@@ -54,8 +64,10 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const K
     std::array<double, D> ni;
     for (int d = 0; d < D; ++d) ni[d] = normal[d][i];
     Mat G = Mat::Zero(), M = Mat::Zero();
-    cells.forEachFluidNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
-      if (!reliable(j)) return;
+    double colour = s.m()[i] / s.rhoPred()[i] * kernel.W(0.0);
+    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+      colour += s.m()[j] / s.rhoPred()[j] * kernel.W(r);
+      if (j >= n || !reliable(j)) return;
       const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];
       for (int a = 0; a < D; ++a) {
         const double dn = normal[a][j] - ni[a];
@@ -65,14 +77,17 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const K
         }
       }
     });
+    double own = 0.0;
     if (M.determinant() > kMinRenormalisationDet<D>) {
       Eigen::Matrix<double, D, 1> nv;
       for (int d = 0; d < D; ++d) nv(d) = ni[d];
       const Mat J = G * M.inverse();  // J_ab = dn_a/dx_b
-      kappa[i] = J.trace() - nv.dot(J * nv);
+      own = J.trace() - nv.dot(J * nv);
     } else if (M.trace() > 0.0) {
-      kappa[i] = D * G.trace() / M.trace();
+      own = D * G.trace() / M.trace();
     }
+    const double shrink = 1.0 + own * depth.depth_m(colour) / (D - 1);
+    kappa[i] = shrink > 0.5 ? own / shrink : own;
   }
 }
 

@@ -70,18 +70,18 @@ sph_accuracy_test(dam_break dam_break "front_rms_martin_moyce<=0.15 front_rms_ko
 sph_accuracy_test(elliptical_drop elliptical_drop "a_error<=0.02 b_error<=0.02 area_change<=0.005"
   --set numerics.spacing=0.05)
 # Laplace pressure of a static disc (cases/laplace_disc.toml as shipped, R/20, the continuum surface
-# force of engine/passes/surface_*.hpp): measured +4.7% (inner pressure 1.047 sigma/R; the surface
-# particles' curvature is 1.046/R; 2.9% at R/40, bench/results/surface_tension.md). Not the issue's
-# 2% floor, which this model misses at R/20: a guard that the force is there with the right size and
-# sign (without it p = 0, with the plain divergence of n or h = 1.3 dx it is 16-19% high); 8% leaves
-# room for round-off over the settling, the spread of p over the averaged frames must stay below 2%.
-sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.08 pressure_spread<=0.02")
+# force of engine/passes/surface_*.hpp): measured +1.9% (the surface particles' curvature 1.019/R;
+# bench/results/surface_tension.md), the issue's 2% floor. 3% fails the model without its depth
+# correction (+4.7%), with the plain divergence of n or at h = 1.3 dx (16-19% high) and without the
+# force (p = 0); the spread of p over the averaged frames (0.14%) must stay below 2% (settled).
+sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.03 pressure_spread<=0.02")
 # Square to circle (cases/square_to_circle.toml as shipped, about R/20, to t = 10 eta R / sigma):
 # measured the surface particles' radius std / mean 0.47% at the end (the square starts at 11%, a
-# lattice disc's own is 1.5%) and the inner pressure +7.4% of sigma/R (the curvature 4.8% high, as the
-# disc's, above). A force too weak to round the square in the run leaves the std near 11%, a missing
-# one p = 0; 1% (2 x the measured) and 10% fail those with room for round-off. (Not the issue's 2%.)
-sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.10")
+# lattice disc's own is 1.5%) and the inner pressure +4.5% of sigma/R (the curvature 2.1% high, and p
+# 2.4% above sigma kappa: not yet the static disc). A force too weak to round the square in the run
+# leaves the std near 11%, a missing one p = 0; 1% (2 x the measured) and 6% (the model without the
+# depth correction: +7.4%) fail those with room for round-off.
+sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.06")
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
