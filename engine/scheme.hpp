@@ -27,7 +27,9 @@ struct Scheme {
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
   bool surfaceTension = false;       ///< surface normal, curvature and force passes (sigma > 0)
-
+  /// The velocity gradient and hydro (stress), the transport passes and the four surface passes
+  /// walk the step's pairs: listed once (with a skin, not every step), not scanned per pass.
+  bool neighbourList() const { return stress || transportVelocity || surfaceTension; }
 };
 
 Scheme resolveScheme(const Settings& settings, bool sceneHasWalls);

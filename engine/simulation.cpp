@@ -80,7 +80,7 @@ Simulation<D>::Simulation(const Settings& settings, ParticleStore<D> store, std:
   for (int d = 0; d < D; ++d) periodic[d] = settings_.domain.periodic[d];
   cells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_, periodic);
   const double skin_m = settings_.numerics.neighbourSkin_dx * settings_.numerics.spacing_m;
-  if (skin_m > 0.0 && (scheme_.stress || scheme_.transportVelocity))
+  if (skin_m > 0.0 && scheme_.neighbourList())
     listCells_ = std::make_unique<CellList<D>>(lo, hi, 2.0 * h_ + skin_m, periodic);
   switch (scheme_.kernel) {
     case KernelType::CubicSpline: buildStep(kernels::CubicSpline<D>(h_)); break;
@@ -147,7 +147,7 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
          handleEscapees();
        }},
       {"cell_list", true, true, [this](double) { rebuildCells(); }},
-      {"neighbour_list", sc.stress || sc.transportVelocity, true, [this](double) { updateNeighbours(); }},
+      {"neighbour_list", sc.neighbourList(), true, [this](double) { updateNeighbours(); }},
       // On this step's cell list: the wall and dummy particles the wall passes below visit.
       {"wall_activity", sc.walls, true, [this](double) { wallActivity_.update(store_, *cells_); }},
       {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }},
@@ -174,17 +174,17 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
        "", {Field::NoSlipVelocity}},
       {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
       // After the hydro sweep, which sets dv/dt: the surface force adds to it.
-      {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, *cells_, kernel); },
+      {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, neighbours_, kernel); },
        "", {Field::ColourGradient, Field::SurfaceFlag}},
       {"surface_normal_smoothing", sc.surfaceTension, true,
-       [this, kernel](double) { surfaceNormalSmoothingPass(store_, *cells_, kernel); }, "", {Field::SurfaceNormal}},
+       [this, kernel](double) { surfaceNormalSmoothingPass(store_, neighbours_, kernel); }, "", {Field::SurfaceNormal}},
       {"surface_curvature", sc.surfaceTension, true,
        [this, kernel, depth = sc.surfaceTension ? SurfaceDepth::forKernel<D>(kernel) : SurfaceDepth{}](double) {
-         surfaceCurvaturePass(store_, *cells_, kernel, depth);
+         surfaceCurvaturePass(store_, neighbours_, kernel, depth);
        },
        "", {Field::Curvature}},
       {"surface_tension", sc.surfaceTension, true,
-       [this, kernel](double) { surfaceTensionPass(store_, *cells_, kernel, settings_.physics.surfaceTension_Nm); }},
+       [this, kernel](double) { surfaceTensionPass(store_, neighbours_, kernel, settings_.physics.surfaceTension_Nm); }},
       // Reads this drift's shift: before the new a~.
       {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
       {"transport_acceleration", sc.transportVelocity, true,

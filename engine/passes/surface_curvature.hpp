@@ -33,7 +33,6 @@
 #include <array>
 #include <cmath>
 
-#include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/passes/surface_depth.hpp"
@@ -44,8 +43,9 @@ namespace sph {
 /// A drop radius under this many spacings: `sph` warns that its curvature is not resolved (issue 19).
 inline constexpr double kMinResolvedRadius_dx = 5.0;
 
-template <int D, class Kernel>
-void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel,
+/// `neighbours`: as surfaceNormalPass's.
+template <int D, class Neighbours, class Kernel>
+void surfaceCurvaturePass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const SurfaceDepth& depth) {
   using Mat = Eigen::Matrix<double, D, D>;
   const Eigen::Index n = s.nFluid;
@@ -65,7 +65,7 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const CellList<D>& cells, const K
     for (int d = 0; d < D; ++d) ni[d] = normal[d][i];
     Mat G = Mat::Zero(), M = Mat::Zero();
     double colour = s.m()[i] / s.rhoPred()[i] * kernel.W(0.0);
-    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+    neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       colour += s.m()[j] / s.rhoPred()[j] * kernel.W(r);
       if (j >= n || !reliable(j)) return;
       const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];

@@ -18,7 +18,6 @@
 /// Reads x, m, rhoPred; writes colour_gradient and surface_flag (1 at the surface, else 0; fluid range).
 #include <array>
 
-#include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
@@ -27,8 +26,9 @@ namespace sph {
 /// div r / D below this: a free-surface particle (Lind et al. 2012 take 1.5 in 2D).
 inline constexpr double kFreeSurfaceDivR = 0.75;
 
-template <int D, class Kernel>
-void surfaceNormalPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+/// `neighbours`: the step's NeighbourList (or a CellList: the same pairs in the same order).
+template <int D, class Neighbours, class Kernel>
+void surfaceNormalPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
   const Eigen::Index n = s.nFluid;
   auto gradC = s.template column<Field::ColourGradient>();
   auto& flag = s.template column<Field::SurfaceFlag>();
@@ -36,7 +36,7 @@ void surfaceNormalPass(ParticleStore<D>& s, const CellList<D>& cells, const Kern
   for (Eigen::Index i = 0; i < n; ++i) {
     std::array<double, D> g{};
     double divR = 0.0;
-    cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
+    neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];
       for (int d = 0; d < D; ++d) g[d] += f * x_ij[d];
       divR -= f * r * r;

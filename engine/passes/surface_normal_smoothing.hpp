@@ -14,7 +14,6 @@
 #include <array>
 #include <cmath>
 
-#include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
@@ -26,8 +25,9 @@ namespace sph {
 /// particles' curvature reached 40/R).
 inline constexpr double kReliableNormal = 0.1;
 
-template <int D, class Kernel>
-void surfaceNormalSmoothingPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
+/// `neighbours`: as surfaceNormalPass's.
+template <int D, class Neighbours, class Kernel>
+void surfaceNormalSmoothingPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
   const Eigen::Index n = s.nFluid;
   const auto gradC = s.template column<Field::ColourGradient>();
   auto normal = s.template column<Field::SurfaceNormal>();
@@ -46,8 +46,8 @@ void surfaceNormalSmoothingPass(ParticleStore<D>& s, const CellList<D>& cells, c
   for (Eigen::Index i = 0; i < n; ++i) {
     std::array<double, D> sum{};
     if (addWeighted(sum, i, w0))
-      cells.forEachFluidNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-        addWeighted(sum, j, kernel.W(r));
+      neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
+        if (j < n) addWeighted(sum, j, kernel.W(r));
       });
     double len2 = 0.0;
     for (int d = 0; d < D; ++d) len2 += sum[d] * sum[d];

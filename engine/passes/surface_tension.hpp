@@ -18,14 +18,14 @@
 /// 2 p grad c_i / rho (pair_force.hpp). With the 2 the two balance particle by particle at
 /// p = sigma kappa, the Laplace pressure (p_outside = 0 at a free surface).
 /// Reads x, colour_gradient, surface_flag, curvature, rhoPred; adds to dvdt (fluid range).
-#include "engine/cell_list.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
 
-template <int D, class Kernel>
-void surfaceTensionPass(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel, double sigma_Nm) {
+/// `neighbours`: as surfaceNormalPass's.
+template <int D, class Neighbours, class Kernel>
+void surfaceTensionPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel, double sigma_Nm) {
   const Eigen::Index n = s.nFluid;
   const auto gradC = s.template column<Field::ColourGradient>();
   const auto& flag = s.template column<Field::SurfaceFlag>();
@@ -38,8 +38,8 @@ void surfaceTensionPass(ParticleStore<D>& s, const CellList<D>& cells, const Ker
       kw = kappa[i] * w0;
       w = w0;
     }
-    cells.forEachFluidNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-      if (!(flag[j] > 0.0)) return;
+    neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
+      if (j >= n || !(flag[j] > 0.0)) return;
       const double W = kernel.W(r);
       kw += kappa[j] * W;
       w += W;
