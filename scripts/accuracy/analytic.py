@@ -304,6 +304,37 @@ def laplace_pressure(sigma, R, dimension):
     return (1.0 if dimension == 2 else 2.0) * sigma / R
 
 
+# --- Oscillating drop ----------------------------------------------------------------------------------
+def drop_oscillation_frequency(n, sigma, rho, R, dimension):
+    """Angular frequency (rad/s) of the inviscid mode-n oscillation of a free drop of radius R (Rayleigh 1879;
+    Lamb, Hydrodynamics, 6th ed. 1932, ch. IX): omega^2 = n (n^2 - 1) sigma / (rho R^3) for a disc (2D),
+    n (n - 1) (n + 2) sigma / (rho R^3) for a sphere (3D)."""
+    shape = n * (n * n - 1) if dimension == 2 else n * (n - 1) * (n + 2)
+    return math.sqrt(shape * sigma / (rho * R**3))
+
+
+def drop_oscillation_decay_rate(n, nu, R, dimension):
+    """Decay rate 1/tau (1/s) of the mode-n amplitude of a weakly viscous drop (small Oh): the energy of the
+    potential flow phi = A r^n cos(n theta) (2D) or A r^n P_n(cos theta) (3D) over its viscous dissipation
+    D = 2 mu int e_ij e_ij dV (Lamb, Hydrodynamics, 1932, art. 355, for the sphere: 1/tau = (n - 1)(2n + 1) nu / R^2).
+    2D, derived the same way: for a harmonic u, e_ij e_ij = laplacian(|u|^2) / 2, so D = mu oint d|u|^2/dr ds
+    = 4 pi mu n^2 (n - 1) A^2 R^(2n-2); the kinetic energy is rho pi n A^2 R^(2n) / 2. Over a period the
+    mean dissipation is half the peak and the total energy is the peak kinetic energy, so the energy
+    decays at 4 n (n - 1) nu / R^2 and the amplitude at half that: 1/tau = 2 n (n - 1) nu / R^2 (n = 2:
+    4 nu / R^2). The same steps on the sphere's n = 2 flow (-A x, -A y, 2 A z) give Lamb's 5 nu / R^2."""
+    return (2 * n * (n - 1) if dimension == 2 else (n - 1) * (2 * n + 1)) * nu / R**2
+
+
+def drop_oscillation_decay_rate_laplacian_form(n, nu, R, dimension):
+    """The decay rate that the Laplacian (Morris 1997) viscous force gives the same drop: half the physical one.
+    Its pairwise sum dissipates sum_ij V_i V_j mu (x_ij . grad W_ij / r_ij^2) |v_ij|^2 / 2, which for the
+    interior pairs tends to mu int |grad u|^2 dV (the integral of W'(s) s_b s_c / s over the support is
+    -delta_bc); for an irrotational u, |grad u|^2 = e_ij e_ij, so it is half of the physical 2 mu int e_ij e_ij.
+    (The two differ by a surface term: mu laplacian(u) = div(2 mu e) holds in the bulk, but the pair sum has
+    no free-surface traction.) The missing pairs across the surface take a little more off, O(h / R)."""
+    return 0.5 * drop_oscillation_decay_rate(n, nu, R, dimension)
+
+
 # --- Self-check -------------------------------------------------------------------------------------------
 def _half_digit(printed):
     """Half a unit of the last printed digit of a number written as a string."""

@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 scripts/accuracy/measure.py CASE RUN_DIR [--check METRIC<=TOL|METRIC>=TOL ...] [--json]
 
 CASE is one of: hydrostatic, poiseuille, couette, oldroyd_b_poiseuille, poiseuille_slip, taylor_green, elliptical_drop, dam_break,
-laplace_disc, square_to_circle, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
+laplace_disc, square_to_circle, oscillating_drop, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
 fails the command (exit 1) when the metric is above (<=) or below (>=) its bound or not finite.
 """
 import argparse
@@ -266,6 +266,83 @@ def square_to_circle(run_dir):
         out[f"radius_std_{label}"] = float(np.std(r) / np.mean(r))
     out.update(laplace_disc(run_dir))
     return out
+
+
+def _damped_sine_fit(t, y, omega_guess, rate_guess):
+    """(omega, rate, residual rms, C, D) of y = exp(-rate t) (A sin omega t + B cos omega t) + C + D t, least
+    squares: A, B, C, D solved linearly for each (omega, rate) on a grid that is refined about its best point.
+    The drifting offset C + D t takes up a slow change of the shape the drop oscillates about."""
+    def residual(omega, rate, coefficients=False):
+        e = np.exp(-rate * t)
+        basis = np.column_stack([e * np.sin(omega * t), e * np.cos(omega * t), np.ones_like(t), t])
+        coef = np.linalg.lstsq(basis, y, rcond=None)[0]
+        return coef if coefficients else float(np.sqrt(np.mean((basis @ coef - y) ** 2)))
+
+    omega, rate = omega_guess, rate_guess
+    d_omega, d_rate = 0.5 * omega_guess, 0.2 * omega_guess  # +-50% in omega, +-0.2 omega in the rate
+    for _ in range(8):  # each round a 41 x 41 grid over two cells of the last; 8 rounds: 1e-9 of the range
+        omegas = omega + d_omega * np.linspace(-1.0, 1.0, 41)
+        rates = rate + d_rate * np.linspace(-1.0, 1.0, 41)
+        err, omega, rate = min((residual(w, r), w, r) for w in omegas for r in rates)
+        d_omega, d_rate = 2.0 * d_omega / 40.0, 2.0 * d_rate / 40.0
+    coef = residual(omega, rate, coefficients=True)
+    return omega, rate, err, float(coef[2]), float(coef[3])
+
+
+def oscillating_drop(run_dir, mode=2):
+    """The mode-2 oscillation of a free drop against Lamb: eps(t) = <x^2 - y^2> / R^2 over the fluid (area
+    m / rho weighted, about the centroid; r = R (1 + eps cos 2 theta) has exactly this to first order), R
+    the radius of the drop's area in each frame. A damped sine fitted to eps over the whole run gives the
+    period and the amplitude's decay rate, against 2 pi / omega (analytic.drop_oscillation_frequency) and
+    1 / tau (analytic.drop_oscillation_decay_rate), with an offset drifting linearly in time (reported as
+    offset_end). The period is also given from the zero crossings about that offset, as a check of the fit."""
+    case = run_case(run_dir)
+    dim = case["case"]["dimension"]
+    ph = case["physics"]
+    rho, sigma, nu = ph["density"], ph["surface_tension"], ph["viscosity"] / ph["density"]
+    t, eps, radius = [], [], []
+    for f in frames(run_dir):
+        fl, x, centre, R = _drop_centre_and_radius(f, dim)
+        vol = f.arrays["mass"][fl] / f.arrays["density"][fl]
+        d = x - centre
+        # 3D: the axisymmetric mode about z, <z^2 - (x^2 + y^2) / 2>; r = R (1 + eps P2) has 3/5 R^2 eps of it.
+        anis = d[:, 0] ** 2 - d[:, 1] ** 2 if dim == 2 else (d[:, 2] ** 2 - 0.5 * (d[:, 0] ** 2 + d[:, 1] ** 2)) / 0.6
+        t.append(f.time)
+        eps.append(float(np.sum(vol * anis) / np.sum(vol)) / R**2)
+        radius.append(R)
+    t, eps = np.array(t), np.array(eps)
+    R = float(np.mean(radius))
+    omega0 = analytic.drop_oscillation_frequency(mode, sigma, rho, R, dim)
+    rate0 = analytic.drop_oscillation_decay_rate(mode, nu, R, dim)
+    omega, rate, rms, offset, drift = _damped_sine_fit(t, eps, omega0, rate0)
+    # Zero crossings of eps about the fitted offset, linearly interpolated; half a period apart.
+    y = eps - (offset + drift * t)
+    k = np.nonzero(np.sign(y[1:]) * np.sign(y[:-1]) < 0)[0]
+    crossings = t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+    period_crossings = float(2.0 * np.polyfit(np.arange(len(crossings)), crossings, 1)[0]) if len(crossings) >= 3 else float("nan")
+    period, period0 = 2.0 * math.pi / omega, 2.0 * math.pi / omega0
+    return {
+        "t_end": float(t[-1]),
+        "periods_run": float(t[-1] / period0),
+        "amplitude_max": float(np.max(np.abs(eps))),
+        "period": period,
+        "period_theory": period0,
+        "period_error": abs(period - period0) / period0,
+        "period_signed_error": (period - period0) / period0,
+        "period_zero_crossings": period_crossings,
+        "decay_rate": rate,
+        "decay_rate_theory": rate0,
+        "decay_error": abs(rate - rate0) / rate0,
+        "decay_signed_error": (rate - rate0) / rate0,
+        # Against what the Laplacian viscous form gives (half the physical rate), when the case uses it.
+        "decay_over_laplacian_form": rate / analytic.drop_oscillation_decay_rate_laplacian_form(mode, nu, R, dim),
+        # The fit's residual over the peak amplitude: how well a single damped mode describes eps.
+        "fit_residual": rms / float(np.max(np.abs(eps))),
+        # The fitted offset at the end, over the peak amplitude: how far the shape it oscillates about has
+        # drifted from the disc (0 in the theory).
+        "offset_end": (offset + drift * float(t[-1])) / float(np.max(np.abs(eps))),
+        "radius": R,
+    }
 
 
 def dam_break(run_dir):
@@ -557,6 +634,7 @@ CASES = {
     "dam_break": dam_break,
     "laplace_disc": laplace_disc,
     "square_to_circle": square_to_circle,
+    "oscillating_drop": oscillating_drop,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
     "drop_impact_oldroydb": drop_impact_oldroydb,
