@@ -82,6 +82,16 @@ sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.08 pressure_spread
 # disc's, above). A force too weak to round the square in the run leaves the std near 11%, a missing
 # one p = 0; 1% (2 x the measured) and 10% fail those with room for round-off. (Not the issue's 2%.)
 sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.10")
+# Oscillating drop (cases/oscillating_drop.toml at R/10, 4 periods): measured period 2.7% long of
+# Lamb's, decay 0.75 of the Laplacian viscous form's (half the physical rate; 0.63 below the physical),
+# fit residual 4% of the amplitude (bench/results/surface_tension.md). A doubled or halved sigma puts
+# the period 29% / 41% off, a missing one leaves no oscillation; an undamped or growing mode fails the
+# decay's lower bound, noise swamping the mode the residual (the stress-tensor form at R/10: decay 3.8,
+# residual 24%). 5%, 0.5-1.5 and 8% leave room for how the fits move with the noise (the period by
+# 2 points between the R/20 runs of bench/results/surface_tension.md).
+sph_accuracy_test(oscillating_drop oscillating_drop
+  "period_error<=0.05 decay_over_laplacian_form>=0.5 decay_over_laplacian_form<=1.5 fit_residual<=0.08"
+  --set numerics.spacing=1e-4)
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
