@@ -327,9 +327,10 @@ def drop_oscillation_decay_rate(n, nu, R, dimension):
 
 def drop_oscillation_decay_rate_laplacian_form(n, nu, R, dimension):
     """The decay rate that the Laplacian (Morris 1997) viscous force gives the same drop: half the physical one.
-    Its pairwise sum dissipates sum_ij V_i V_j mu (x_ij . grad W_ij / r_ij^2) |v_ij|^2 / 2, which for the
-    interior pairs tends to mu int |grad u|^2 dV (the integral of W'(s) s_b s_c / s over the support is
-    -delta_bc); for an irrotational u, |grad u|^2 = e_ij e_ij, so it is half of the physical 2 mu int e_ij e_ij.
+    Its pairwise sum changes the kinetic energy at dE/dt = sum_ij V_i V_j mu (x_ij . grad W_ij / r_ij^2) |v_ij|^2
+    (over ordered pairs, mu_i = mu_j), which for the interior pairs tends to -mu int |grad u|^2 dV (the integral
+    of W'(s) s_b s_c / s over the support is -delta_bc); for an irrotational u, |grad u|^2 = e_ij e_ij, so it
+    dissipates half of the physical 2 mu int e_ij e_ij.
     (The two differ by a surface term: mu laplacian(u) = div(2 mu e) holds in the bulk, but the pair sum has
     no free-surface traction.) The missing pairs across the surface take a little more off, O(h / R)."""
     return 0.5 * drop_oscillation_decay_rate(n, nu, R, dimension)
