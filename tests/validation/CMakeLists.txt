@@ -83,12 +83,13 @@ sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.08 pressure_spread
 # one p = 0; 1% (2 x the measured) and 10% fail those with room for round-off. (Not the issue's 2%.)
 sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.10")
 # Oscillating drop (cases/oscillating_drop.toml at R/10, 4 periods): measured period 2.7% long of
-# Lamb's, decay 0.75 of the Laplacian viscous form's (half the physical rate; 0.63 below the physical),
-# fit residual 4% of the amplitude (bench/results/surface_tension.md). A doubled or halved sigma puts
-# the period 29% / 41% off, a missing one leaves no oscillation; an undamped or growing mode fails the
-# decay's lower bound, noise swamping the mode the residual (the stress-tensor form at R/10: decay 3.8,
-# residual 24%). 5%, 0.5-1.5 and 8% leave room for how the fits move with the noise (the period by
-# 2 points between the R/20 runs of bench/results/surface_tension.md).
+# Lamb's, decay 0.75 of the Laplacian viscous form's (that form gives half the physical rate; 63% below
+# the physical), fit residual 4% of the amplitude (bench/results/surface_tension.md). A surface force
+# twice or half sigma's (the theory follows the case's sigma) puts the period 29% / 41% off, a missing
+# one leaves no oscillation; an undamped or growing mode fails the decay's lower bound, noise swamping
+# the mode the residual (the stress-tensor form at R/10: decay 3.8, residual 24%, both fail). 5%,
+# 0.5-1.5 and 8% leave room for how the fits move with the noise (the period by 2 points between the
+# R/20 runs of bench/results/surface_tension.md).
 sph_accuracy_test(oscillating_drop oscillating_drop
   "period_error<=0.05 decay_over_laplacian_form>=0.5 decay_over_laplacian_form<=1.5 fit_residual<=0.08"
   --set numerics.spacing=1e-4)
