@@ -82,6 +82,18 @@ sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.03 pressure_spread
 # leaves the std near 11%, a missing one p = 0; 1% (2 x the measured) and 6% (the model without the
 # depth correction: +7.4%) fail those with room for round-off.
 sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.06")
+# Oscillating drop (cases/oscillating_drop.toml at R/10, 4 periods): measured period 9.2% long of
+# Lamb's (2.7% before the curvature's depth correction, which takes the parallel surface's excess out of
+# the mode-2 curvature and leaves the estimator's own attenuation), decay 0.57 of the Laplacian viscous
+# form's (that form gives half the physical rate), fit residual 4.7% of the amplitude
+# (bench/results/surface_tension.md). A surface force twice or half sigma's (the theory follows the
+# case's sigma) puts the period 29% / 41% off, a missing one leaves no oscillation; an undamped or
+# growing mode fails the decay's lower bound, noise swamping the mode the residual (the stress-tensor
+# form at R/10: decay 3.8, residual 24%, both fail). 12%, 0.3-1.5 and 8% leave room for how the fits
+# move with the noise (the decay ratio moved from 0.75 to 0.57 with the depth correction).
+sph_accuracy_test(oscillating_drop oscillating_drop
+  "period_error<=0.12 decay_over_laplacian_form>=0.3 decay_over_laplacian_form<=1.5 fit_residual<=0.08"
+  --set numerics.spacing=1e-4)
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
