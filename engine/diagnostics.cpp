@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
@@ -194,6 +195,55 @@ double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells) {
   return reduceOver(s.fluid(), ClosestPair<D>{&s, &cells}).r;
 }
 
+namespace {
+
+/// The closest fluid-fluid pair (the first in index order among equals, for any thread count) and
+/// the fluid particles with a fluid neighbour closer than `below_m`, in index order.
+template <int D>
+struct ClosestFluidPair {
+  const ParticleStore<D>* s;
+  const CellList<D>* cells;
+  double below_m;
+  double r = std::numeric_limits<double>::infinity();
+  Eigen::Index i = -1, j = -1;
+  std::vector<Eigen::Index> close;
+  // Parts are merged in thread order over a static schedule: ties and `close` keep index order.
+  static constexpr bool kOrderIndependent = true;
+  void add(Eigen::Index a) {
+    bool isClose = false;
+    cells->forEachFluidNeighbor(*s, a, [&](Eigen::Index b, const std::array<double, D>&, double rab) {
+      if (rab < r) { r = rab; i = a; j = b; }
+      isClose = isClose || rab < below_m;
+    });
+    if (isClose) close.push_back(a);
+  }
+  void merge(const ClosestFluidPair& o) {
+    if (o.r < r) { r = o.r; i = o.i; j = o.j; }
+    close.insert(close.end(), o.close.begin(), o.close.end());
+  }
+};
+
+}  // namespace
+
+template <int D>
+std::optional<HealthProblem> checkClustering(const ParticleStore<D>& s, const Settings& settings,
+                                             const CellList<D>& cells) {
+  const double dx = settings.numerics.spacing_m;
+  const ClosestFluidPair<D> pair =
+      reduceOver(s.fluid(), ClosestFluidPair<D>{&s, &cells, kClusteringPairDistance_dx * dx});
+  if (pair.close.empty()) return std::nullopt;
+  HealthProblem pb;
+  pb.failure = HealthFailure::Clustering;
+  pb.indices = pair.close;
+  for (Eigen::Index i : pb.indices) pb.ids.push_back(s.id[static_cast<std::size_t>(i)]);
+  pb.what = fmt::format("fluid particles id {} at {} and id {} at {} are {:.3g} dx apart, closer than {} dx "
+                        "(particle clustering); {} fluid particle(s) have a fluid neighbour that close (ids {})",
+                        s.id[static_cast<std::size_t>(pair.i)], where(s, pair.i), s.id[static_cast<std::size_t>(pair.j)],
+                        where(s, pair.j), pair.r / dx, kClusteringPairDistance_dx, pb.indices.size(),
+                        idList(s, pb.indices));
+  return pb;
+}
+
 template <int D>
 std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,
                                          double firstStep_s) {
@@ -290,14 +340,18 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
   return std::nullopt;
 }
 
-std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double dt_s,
-                        double maxSpeed_ms) {
-  // Only a fixed step can be above the limit: an automatic one is the limit at its step's start.
-  if (st.time.fixedStep_s && dt_s > 1.0001 * lim.min())
-    return fmt::format("the time step {:.3g} s is above the {} limit {:.3g} s ({}); use time.dt = \"auto\" "
-                       "or a smaller fixed dt", dt_s, lim.binding(), lim.min(), lim.describe());
+namespace {
+
+/// likelyCause's part that depends on what failed.
+std::string failureCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double maxSpeed_ms) {
   const double c0 = st.physics.soundSpeed_ms;
   switch (pb.failure) {
+    case HealthFailure::Clustering:
+      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other: {} "
+                         "or lower physics.surface_tension", st.physics.surfaceTension_Nm,
+                         st.numerics.particleShifting > 0.0
+                             ? fmt::format("raise numerics.particle_shifting (now {})", st.numerics.particleShifting)
+                             : std::string("turn on particle shifting (numerics.particle_shifting)"));
     case HealthFailure::DensityDeviation:
     case HealthFailure::InsideWall:
       if (maxSpeed_ms > 0.1 * c0)
@@ -328,6 +382,23 @@ std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepL
   }
 }
 
+}  // namespace
+
+std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double dt_s,
+                        double maxSpeed_ms) {
+  // Only a fixed step can be above the limit: an automatic one is the limit at its step's start.
+  if (st.time.fixedStep_s && dt_s > 1.0001 * lim.min())
+    return fmt::format("the time step {:.3g} s is above the {} limit {:.3g} s ({}; {}); use time.dt = \"auto\" "
+                       "or a smaller fixed dt", dt_s, lim.binding(), lim.min(), bindingRule(lim, st), lim.describe());
+  const std::string cause = failureCause(pb, st, lim, maxSpeed_ms);
+  // An automatic step at the capillary limit: the surface force is the fastest thing in the run.
+  if (!st.time.fixedStep_s && std::string_view(lim.binding()) == "capillary")
+    return fmt::format("{}; surface tension set the time step: the capillary limit {:.3g} s binds ({}); lower "
+                       "physics.surface_tension or time.dt_safety", cause, lim.capillary_s, bindingRule(lim, st));
+  return cause;
+}
+
+
 template FluidStats measureFluid<2>(const ParticleStore<2>&, const Settings&);
 template FluidStats measureFluid<3>(const ParticleStore<3>&, const Settings&);
 template std::vector<Eigen::Index> particlesInsideWalls<2>(const ParticleStore<2>&, const Settings&);
@@ -336,5 +407,7 @@ template double minPairDistance<2>(const ParticleStore<2>&, const CellList<2>&);
 template double minPairDistance<3>(const ParticleStore<3>&, const CellList<3>&);
 template std::optional<HealthProblem> checkHealth<2>(const ParticleStore<2>&, const Settings&, double, double);
 template std::optional<HealthProblem> checkHealth<3>(const ParticleStore<3>&, const Settings&, double, double);
+template std::optional<HealthProblem> checkClustering<2>(const ParticleStore<2>&, const Settings&, const CellList<2>&);
+template std::optional<HealthProblem> checkClustering<3>(const ParticleStore<3>&, const Settings&, const CellList<3>&);
 
 }  // namespace sph

@@ -48,7 +48,10 @@ template <int D>
 double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells);
 
 /// What the health monitor found wrong, in the order it checks.
-enum class HealthFailure { NonFinite, OutsideDomain, InsideWall, DensityDeviation, ConformationLost, StepCollapse };
+enum class HealthFailure {
+  NonFinite, OutsideDomain, InsideWall, DensityDeviation, ConformationLost, StepCollapse,
+  Clustering  ///< checkClustering's (surface tension only), after checkHealth's
+};
 
 struct HealthProblem {
   HealthFailure failure = HealthFailure::NonFinite;
@@ -69,8 +72,22 @@ template <int D>
 std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,
                                          double firstStep_s);
 
+/// Fluid-fluid pairs closer than this (in initial spacings) fail a run with surface tension: the
+/// issue 19 bound, far below any spacing a sound arrangement keeps and above a collapsed pair's.
+inline constexpr double kClusteringPairDistance_dx = 0.3;
+
+/// The surface-tension part of the health monitor (run only with physics.surface_tension > 0):
+/// the closest fluid-fluid pair below kClusteringPairDistance_dx x dx, the failure a surface force
+/// that pulls particles together shows first (clustering; issue 19). Names that pair (ids,
+/// positions, distance in dx) and marks every fluid particle with a fluid neighbour that close.
+/// `cells` built on the current positions. One walk over the fluid pairs.
+template <int D>
+std::optional<HealthProblem> checkClustering(const ParticleStore<D>& s, const Settings& settings,
+                                             const CellList<D>& cells);
+
 /// The likely cause of a failure, from the limits of the state and the step taken, e.g.
-/// "the time step 4e-06 s is above the viscous limit 2.8e-06 s".
+/// "the time step 4e-06 s is above the viscous limit 2.8e-06 s". With surface tension on and its
+/// capillary limit binding, it says so whatever failed: sigma set the step.
 std::string likelyCause(const HealthProblem& problem, const Settings& settings, const StepLimits& limits,
                         double dt_s, double maxSpeed_ms);
 

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string_view>
+
+#include <fmt/format.h>
 
 namespace sph {
 
@@ -35,6 +38,26 @@ std::string StepLimits::describe() const {
 
 double elasticWaveSpeed(const PhysicsSettings& ph) {
   return std::sqrt(ph.polymerViscosity_Pas / (ph.density_kgm3 * ph.relaxationTime_s));
+}
+
+std::string bindingRule(const StepLimits& lim, const Settings& st) {
+  const PhysicsSettings& ph = st.physics;
+  const double h = st.numerics.smoothingRatio * st.numerics.spacing_m;
+  const std::string_view b = lim.binding();
+  if (b == "viscous")
+    return fmt::format("dt <= 0.125 h^2 / nu with h = {:.4g} m, nu = physics.viscosity / physics.density = {:.4g} m^2/s",
+                       h, ph.viscosity_Pas / ph.density_kgm3);
+  if (b == "force") return fmt::format("dt <= 0.25 sqrt(h / a_max) with h = {:.4g} m", h);
+  if (b == "elastic")
+    return fmt::format("dt <= 0.25 h / c_e with h = {:.4g} m, c_e = sqrt(physics.polymer_viscosity / "
+                       "(physics.density physics.relaxation_time)) = {:.4g} m/s", h, elasticWaveSpeed(ph));
+  if (b == "relaxation")
+    return fmt::format("dt <= lambda / 2 with lambda = physics.relaxation_time = {} s", ph.relaxationTime_s);
+  if (b == "capillary")
+    return fmt::format("dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma)) with physics.density = {} kg/m^3, h = {:.4g} m, "
+                       "physics.surface_tension = {} N/m", ph.density_kgm3, h, ph.surfaceTension_Nm);
+  return fmt::format("dt <= 0.25 h / (c0 + v_max) with h = {:.4g} m, physics.sound_speed = {} m/s", h,
+                     ph.soundSpeed_ms);
 }
 
 template <int D>

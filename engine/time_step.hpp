@@ -38,6 +38,11 @@ struct StepLimits {
 /// c_e = sqrt(eta_p / (rho0 lambda)) (m/s), the polymer's elastic shear-wave speed.
 double elasticWaveSpeed(const PhysicsSettings& ph);
 
+/// The binding limit's rule with the values and keys it is made of, e.g. for the capillary one
+/// "dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma)) with physics.density = 1000 kg/m^3, h = 8e-05 m,
+/// physics.surface_tension = 7 N/m": what a user changes to move it.
+std::string bindingRule(const StepLimits& lim, const Settings& settings);
+
 /// Limits for the current fluid state (v_max from v, a_max from dvdt).
 template <int D>
 StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings);

@@ -114,9 +114,10 @@ std::optional<std::string> checkFixedStep(const CaseFile& c, const Simulation<D>
   if (!t.fixedStep_s) return std::nullopt;
   const StepLimits lim = sim.limits();
   if (*t.fixedStep_s <= lim.min() || t.allowUnstable) return std::nullopt;
-  return fmt::format("{}: time.dt = {:.4g} s: exceeds the stability limit {:.4g} s ({} limit; {}); "
+  return fmt::format("{}: time.dt = {:.4g} s: exceeds the stability limit {:.4g} s ({} limit, {}; {}); "
                      "lower it, use dt = \"auto\", or set time.allow_unstable = true",
-                     c.sourceName, *t.fixedStep_s, lim.min(), lim.binding(), lim.describe());
+                     c.sourceName, *t.fixedStep_s, lim.min(), lim.binding(), bindingRule(lim, c.settings),
+                     lim.describe());
 }
 
 /// Outputs of a run folder that cannot be written (full disk, read-only place): exit kOutputFailed.
@@ -212,7 +213,9 @@ class RunLoop {
   /// Runs the health monitor; on success remembers the state as the last good one.
   bool healthy() {
     // The step the state allows (not the last step of a run, cut short to land on time.end).
-    if (auto pb = checkHealth(sim_.store(), st_, sim_.nextStep(), pr_.firstStep_s)) {
+    auto pb = checkHealth(sim_.store(), st_, sim_.nextStep(), pr_.firstStep_s);
+    if (!pb && st_.physics.surfaceTension_Nm > 0.0) pb = checkClustering(sim_.store(), st_, sim_.cells());
+    if (pb) {
       reportFailure(*pb);
       return false;
     }

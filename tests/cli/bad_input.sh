@@ -38,6 +38,8 @@ expect negative_spacing 2 "numerics.spacing = -0.001 m: must be > 0" "$sph" run 
 expect fluid_in_wall 2 "fluid\[0\] overlaps a wall" "$sph" run "$drop" --set 'fluid.0.centre=[0.0,0.0095]' "${onto[@]}"
 expect no_particles 2 "no particles" "$sph" run "$drop" --set fluid.0.radius=5e-5 "${onto[@]}"
 expect dt_above_limit 2 "exceeds the stability limit" "$sph" run "$drop" --set time.dt=1e-4 "${onto[@]}"
+expect dt_above_capillary_limit 2 "time.dt = 5e-06 s: exceeds the stability limit 2.413e-06 s (capillary limit, dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma))" \
+  "$sph" run "$src/cases/laplace_disc.toml" --set numerics.spacing=1e-4 --set physics.surface_tension=7 --set time.dt=5e-6 "${onto[@]}"
 expect lonely_polymer_form 2 'physics.polymer_form = "log_conformation": only applies with physics.polymer_viscosity > 0' \
   "$sph" run "$drop" --set 'physics.polymer_form="log_conformation"' "${onto[@]}"
 expect unknown_polymer_form 2 'physics.polymer_form = "log": must be one of "stress", "log_conformation"' \

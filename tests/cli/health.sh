@@ -4,7 +4,9 @@
 # good frame and a frame whose health_flag array marks exactly the particles named.
 #  a. density deviation above health.max_density_deviation (set to 0.5%, the impact exceeds it);
 #  b. a drop thrown sideways out of the domain box;
-#  c. a fixed dt 4 x above the CFL limit (allowed by time.allow_unstable): the cause names the limit.
+#  c. a fixed dt 4 x above the CFL limit (allowed by time.allow_unstable): the cause names the limit;
+#  d. surface tension on (We = 10, Re = 100): particles clustered at the impact below 0.3 dx; the
+#     reason names the pair, the cause surface tension.
 # The triggers one by one (NaN/Inf in each field, inside a wall, dt collapse) are in
 # tests/unit/test_health.cpp.
 set -euo pipefail
@@ -50,4 +52,6 @@ sed -e 's/velocity = \[0.0, -1.0\]/velocity = [5.0, 0.0]/' -e 's/max = \[0.05, 0
 expect_failure "$out/b" "outside the domain box" "enlarge the domain box" "$out/sideways.toml"
 expect_failure "$out/c" "fluid particle(s)" "above the cfl limit" \
   "$src/cases/drop_impact.toml" --set time.dt=7e-5 --set time.allow_unstable=true
+expect_failure "$out/d" "dx apart, closer than 0.3 dx (particle clustering)" "surface tension (physics.surface_tension = 2 N/m)" \
+  "$src/cases/drop_impact.toml" --set physics.viscosity=0.2 --set physics.surface_tension=2
 echo "health: OK"

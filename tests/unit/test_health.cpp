@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "engine/diagnostics.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
@@ -116,4 +118,74 @@ TEST(Health, MinPairDistanceOnTheLattice) {
   Simulation<2> sim(d.st, buildScene<2>(d.st));
   // The disc is a square lattice of spacing dx: its closest pairs are exactly dx apart.
   EXPECT_NEAR(minPairDistance(sim.store(), sim.cells()) / 1e-3, 1.0, 1e-9);
+}
+
+namespace {
+
+/// The drop with surface tension on, and a fluid particle b one spacing from particle a (their
+/// lattice neighbour along x), for the clustering check to move together.
+struct ClusteringDrop {
+  Settings st = [] {
+    Settings s = scenes::dropImpact(1e-3);
+    s.physics.surfaceTension_Nm = 0.07;
+    return s;
+  }();
+  Simulation<2> sim{st, buildScene<2>(st)};
+  ParticleStore<2> s = sim.store();
+  Eigen::Index a = 0, b = -1;
+  ClusteringDrop() {
+    for (Eigen::Index j = 1; j < s.nFluid && b < 0; ++j)
+      if (std::abs(s.x()[0][j] - s.x()[0][a] - 1e-3) < 1e-9 && std::abs(s.x()[1][j] - s.x()[1][a]) < 1e-9) b = j;
+  }
+  /// b moved along x to `distance_dx` spacings from a (the cell list of the lattice still finds
+  /// the pair: b stays within a's neighbour cells).
+  std::optional<HealthProblem> checkAt(double distance_dx) {
+    s.x()[0][b] = s.x()[0][a] + distance_dx * 1e-3;
+    return checkClustering(s, st, sim.cells());
+  }
+};
+
+}  // namespace
+
+TEST(Health, ClusteringBelowThreeTenthsOfTheSpacingNamesThePairAndSurfaceTension) {
+  ClusteringDrop d;
+  ASSERT_GE(d.b, 0);
+  EXPECT_FALSE(checkClustering(d.s, d.st, d.sim.cells()).has_value());  // the lattice: 1 dx
+  EXPECT_FALSE(d.checkAt(0.31).has_value());
+  const auto pb = d.checkAt(0.29);
+  ASSERT_TRUE(pb.has_value());
+  EXPECT_EQ(pb->failure, HealthFailure::Clustering);
+  EXPECT_EQ(pb->ids, (std::vector<std::int64_t>{d.s.id[static_cast<std::size_t>(d.a)],
+                                                 d.s.id[static_cast<std::size_t>(d.b)]}));
+  EXPECT_NE(pb->what.find(fmt::format("id {} at (", d.s.id[static_cast<std::size_t>(d.a)])), std::string::npos)
+      << pb->what;
+  EXPECT_NE(pb->what.find("are 0.29 dx apart, closer than 0.3 dx"), std::string::npos) << pb->what;
+  const std::string cause = likelyCause(*pb, d.st, d.sim.limits(), 1e-5, 1.0);
+  EXPECT_NE(cause.find("surface tension (physics.surface_tension = 0.07 N/m)"), std::string::npos) << cause;
+}
+
+TEST(Health, LikelyCauseNamesTheCapillaryLimitWhenItBinds) {
+  Drop d;
+  d.st.physics.surfaceTension_Nm = 7.0;
+  StepLimits lim;
+  lim.cfl_s = 8e-6;
+  lim.viscous_s = 1.2e-5;
+  lim.capillary_s = 2.4e-6;
+  HealthProblem pb;
+  pb.failure = HealthFailure::DensityDeviation;
+  // An automatic step at the capillary limit: whatever failed, the cause says surface tension set it.
+  const std::string automatic = likelyCause(pb, d.st, lim, lim.min(), 0.1);
+  EXPECT_NE(automatic.find("compression"), std::string::npos) << automatic;
+  EXPECT_NE(automatic.find("surface tension set the time step: the capillary limit 2.4e-06 s binds"),
+            std::string::npos) << automatic;
+  EXPECT_NE(automatic.find("physics.surface_tension = 7 N/m"), std::string::npos) << automatic;
+  // A fixed step above it: that limit, with its rule.
+  d.st.time.fixedStep_s = 1e-5;
+  const std::string fixed = likelyCause(pb, d.st, lim, 1e-5, 0.1);
+  EXPECT_NE(fixed.find("above the capillary limit 2.4e-06 s (dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma))"),
+            std::string::npos) << fixed;
+  // Another limit binding: no word of the capillary one.
+  lim.capillary_s = 1e-4;
+  d.st.time.fixedStep_s.reset();
+  EXPECT_EQ(likelyCause(pb, d.st, lim, lim.min(), 0.1).find("capillary"), std::string::npos);
 }
