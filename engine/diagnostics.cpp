@@ -347,11 +347,15 @@ std::string failureCause(const HealthProblem& pb, const Settings& st, const Step
   const double c0 = st.physics.soundSpeed_ms;
   switch (pb.failure) {
     case HealthFailure::Clustering:
-      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other: {} "
-                         "or lower physics.surface_tension", st.physics.surfaceTension_Nm,
-                         st.numerics.particleShifting > 0.0
-                             ? fmt::format("raise numerics.particle_shifting (now {})", st.numerics.particleShifting)
-                             : std::string("turn on particle shifting (numerics.particle_shifting)"));
+      // Without shifting a compressed lattice clusters with no surface force at all: say so.
+      if (st.numerics.particleShifting > 0.0)
+        return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other: "
+                           "raise numerics.particle_shifting (now {}) or lower physics.surface_tension",
+                           st.physics.surfaceTension_Nm, st.numerics.particleShifting);
+      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other, or "
+                         "the flow compressed the lattice (it clusters without particle shifting even with no "
+                         "surface force): turn on particle shifting (numerics.particle_shifting) or lower "
+                         "physics.surface_tension", st.physics.surfaceTension_Nm);
     case HealthFailure::DensityDeviation:
     case HealthFailure::InsideWall:
       if (maxSpeed_ms > 0.1 * c0)
