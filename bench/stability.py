@@ -112,6 +112,8 @@ def classify(stderr):
         return "density deviation"
     if "collapsed" in stderr:
         return "dt collapse"
+    if "(particle clustering)" in stderr:  # with surface tension only (bench/stability_weber.py)
+        return "clustering"
     return "other: " + stderr.strip().splitlines()[-1][:80] if stderr.strip() else "other"
 
 
