@@ -402,7 +402,6 @@ std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepL
   return cause;
 }
 
-
 template FluidStats measureFluid<2>(const ParticleStore<2>&, const Settings&);
 template FluidStats measureFluid<3>(const ParticleStore<3>&, const Settings&);
 template std::vector<Eigen::Index> particlesInsideWalls<2>(const ParticleStore<2>&, const Settings&);
