@@ -336,6 +336,21 @@ def drop_oscillation_decay_rate_laplacian_form(n, nu, R, dimension):
     return 0.5 * drop_oscillation_decay_rate(n, nu, R, dimension)
 
 
+def laan_beta_max(Re, We):
+    """The maximum spreading ratio D_max / D0 of a drop impacting a wall, the experimental fit of
+    Laan, de Bruin, Bartolo, Josserand & Bonn 2014 (Phys. Rev. Applied 2, 044018, eq. 3, with their
+    fitted A = 1.24): beta_max Re^(-1/5) = P^(1/2) / (A + P^(1/2)), P = We Re^(-2/5); the Pade
+    interpolation between the capillary (We^(1/2)) and the viscous (Re^(1/5)) limits."""
+    P = We * Re ** -0.4
+    return Re ** 0.2 * math.sqrt(P) / (1.24 + math.sqrt(P))
+
+
+def scheller_bousfield_beta_max(Re, We):
+    """The same from Scheller & Bousfield 1995 (AIChE J. 41, 1357): beta_max = 0.61 (Re^2 Oh)^0.166,
+    Oh = We^(1/2) / Re."""
+    return 0.61 * (Re**2 * math.sqrt(We) / Re) ** 0.166
+
+
 # --- Self-check -------------------------------------------------------------------------------------------
 def _half_digit(printed):
     """Half a unit of the last printed digit of a number written as a string."""

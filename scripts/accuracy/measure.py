@@ -408,19 +408,56 @@ def drop_impact_3d_oldroydb(run_dir):
                                OLDROYD_B_SPHERE_END_T)
 
 
-def body_width(frame, support_m):
-    """The x-extent of the drop's main body (the caller adds one spacing): the largest set of fluid
-    particles connected through the kernel (pairs closer than its support), so that a few particles
-    thrown clear of the drop (they no longer interact with it) do not count."""
+def main_body(x, support_m):
+    """The drop's main body among positions x: the largest set connected through the kernel (pairs
+    closer than its support), so that a few particles thrown clear of the drop (they no longer
+    interact with it) do not count. A boolean mask over x."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
-    x = frame.x[frame.fluid()]
     pairs = cKDTree(x).query_pairs(support_m, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(x), len(x)))
     _, label = connected_components(graph, directed=False)
-    body = label == np.bincount(label).argmax()
-    return float(np.ptp(x[body, 0]))
+    return label == np.bincount(label).argmax()
+
+
+def body_width(frame, support_m):
+    """The x-extent of the drop's main body (main_body; the caller adds one spacing)."""
+    x = frame.x[frame.fluid()]
+    return float(np.ptp(x[main_body(x, support_m), 0]))
+
+
+def drop_spreading(run_dir):
+    """beta_max = D_max / D0 of a drop spreading on a wall (cases/drop_spreading_3d.toml) against the
+    Laan et al. 2014 fit and Scheller & Bousfield 1995 (analytic.laan_beta_max, scheller_bousfield_beta_max).
+    D in each frame: the mean of the main body's x and y extents (body_width: particles thrown clear do
+    not count) plus one spacing; D_max its largest over the frames, and the T where it is reached.
+    Re and We from the case's own keys (U the initial speed, D0 the case's reference length)."""
+    case = run_case(run_dir)
+    dx = case["numerics"]["spacing"]
+    support = 2.0 * case["numerics"]["smoothing_ratio"] * dx
+    ph = case["physics"]
+    D0 = case["case"]["reference_length"]
+    U = float(np.linalg.norm(case["fluid"][0]["velocity"]))
+    Re = ph["density"] * U * D0 / ph["viscosity"]
+    We = ph["density"] * U**2 * D0 / ph["surface_tension"]
+    series = []
+    for f in frames(run_dir):
+        x = f.x[f.fluid()]
+        if len(x) == 0:
+            continue
+        body = x[main_body(x, support)]
+        d = 0.5 * (np.ptp(body[:, 0]) + np.ptp(body[:, 1])) + dx
+        series.append((f.time / case["case"]["reference_time"], d / D0))
+    T, beta = np.array(series).T
+    k = int(np.argmax(beta))
+    laan = analytic.laan_beta_max(Re, We)
+    sb = analytic.scheller_bousfield_beta_max(Re, We)
+    return {"Re": Re, "We": We, "P": We * Re**-0.4, "beta_max": float(beta[k]), "T_of_beta_max": float(T[k]),
+            "T_end": float(T[-1]), "beta_laan": laan, "laan_error": float(beta[k] / laan - 1.0),
+            "beta_scheller_bousfield": sb, "scheller_bousfield_error": float(beta[k] / sb - 1.0),
+            # Still spreading at the end: beta_max is then a lower bound.
+            "spreading_at_end": float(beta[-1] >= beta[k] - 1e-12)}
 
 
 def _visco_elastic_drop(run_dir, reference, split_T, end_T):
@@ -640,6 +677,7 @@ CASES = {
     "drop_impact_oldroydb": drop_impact_oldroydb,
     "drop_impact_3d_oldroydb": drop_impact_3d_oldroydb,
     "gravity_current": gravity_current,
+    "drop_spreading": drop_spreading,
 }
 
 
