@@ -26,7 +26,8 @@ struct Scheme {
   bool artificialStress = false;     ///< artificial-stress pass and its hydro term (epsilon > 0, with stress)
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
-  bool surfaceTension = false;       ///< surface normal, curvature and force passes (sigma > 0)
+  bool surfaceTension = false;       ///< the CSF's surface normal, curvature and force passes (sigma > 0, model csf)
+  bool cohesion = false;             ///< the pairwise cohesion pass instead (sigma > 0, model cohesion)
 
 };
 

@@ -26,6 +26,12 @@ enum class PolymerForm {
   LogConformation  ///< Psi = log c, c = I + (lambda / eta_p) tau_p (Fattal & Kupferman 2004; laws/log_conformation.hpp)
 };
 
+/// How surface tension acts (physics.surface_tension_model), with physics.surface_tension > 0.
+enum class SurfaceTensionModel {
+  Csf,      ///< continuum surface force with the surface particles' curvature (passes/surface_tension.hpp)
+  Cohesion  ///< pairwise cohesion between fluid particles, Tartakovsky & Meakin 2005 (passes/cohesion.hpp)
+};
+
 /// What happens to a fluid particle that leaves the domain box.
 enum class ExitPolicy { Drop, Error };
 
@@ -46,7 +52,8 @@ struct PhysicsSettings {
   double slipLength_m = 0.0;         ///< Navier slip length at the walls (passes/wall_slip.hpp); 0 = no-slip, the paper's
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
   double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
-  double surfaceTension_Nm = 0.0;     ///< sigma of the free surface (passes/surface_tension.hpp); 0 = off
+  double surfaceTension_Nm = 0.0;     ///< sigma of the free surface; 0 = off
+  SurfaceTensionModel surfaceTensionModel = SurfaceTensionModel::Csf;  ///< how it acts, with sigma > 0
 };
 
 struct NumericsSettings {

@@ -11,6 +11,7 @@
 #include "engine/laws/newtonian.hpp"
 #include "engine/laws/oldroyd_b.hpp"
 #include "engine/passes/artificial_stress.hpp"
+#include "engine/passes/cohesion.hpp"
 #include "engine/passes/equation_of_state.hpp"
 #include "engine/passes/hydro.hpp"
 #include "engine/passes/surface_curvature.hpp"
@@ -185,6 +186,12 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
        "", {Field::Curvature}},
       {"surface_tension", sc.surfaceTension, true,
        [this, kernel](double) { surfaceTensionPass(store_, *cells_, kernel, settings_.physics.surfaceTension_Nm); }},
+      // Range h_c = the kernel's support, the cell list's cutoff; n = 1 / dx^D, the lattice's.
+      {"cohesion", sc.cohesion, true,
+       [this, force = kernels::TartakovskyMeakinCohesion<D>::forSurfaceTension(
+                settings_.physics.surfaceTension_Nm, 1.0 / std::pow(settings_.numerics.spacing_m, D), kernel.support())](double) {
+         cohesionPass(store_, *cells_, force);
+       }},
       // Reads this drift's shift: before the new a~.
       {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
       {"transport_acceleration", sc.transportVelocity, true,

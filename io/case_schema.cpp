@@ -192,6 +192,11 @@ class CaseValidator {
     // Molteni & Colagrossi's delta is about 0.1; above 1 the diffusion dominates the continuity equation.
     p.densityDiffusion = r.number("density_diffusion", "", Need::Optional, inClosedRange(0.0, 1.0)).value_or(0.0);
     p.surfaceTension_Nm = r.number("surface_tension", "N/m", Need::Optional, kNonNegative).value_or(0.0);
+    p.surfaceTensionModel = r.choice<SurfaceTensionModel>("surface_tension_model",
+                                                          {{"csf", SurfaceTensionModel::Csf},
+                                                           {"cohesion", SurfaceTensionModel::Cohesion}},
+                                                          Need::Optional)
+                                .value_or(SurfaceTensionModel::Csf);
     r.reportUnknown();
   }
 

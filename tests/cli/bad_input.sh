@@ -44,6 +44,8 @@ expect unknown_polymer_form 2 'physics.polymer_form = "log": must be one of "str
   "$sph" run "$src/cases/oldroyd_b_poiseuille.toml" --set 'physics.polymer_form="log"' "${onto[@]}"
 expect negative_surface_tension 2 "physics.surface_tension = -0.07 N/m: must be >= 0" \
   "$sph" run "$drop" --set physics.surface_tension=-0.07 "${onto[@]}"
+expect unknown_surface_tension_model 2 'physics.surface_tension_model = "pairwise": must be one of "csf", "cohesion"' \
+  "$sph" run "$drop" --set physics.surface_tension=0.07 --set 'physics.surface_tension_model="pairwise"' "${onto[@]}"
 expect existing_folder 2 "pass --force to overwrite" "$sph" run "$drop" "${quick[@]}" --out "$out/earlier"
 
 # A place nobody can create a folder in, root included (procfs).

@@ -399,6 +399,11 @@ TEST(CaseFileErrors, SurfaceTension) {
   EXPECT_EQ(parseCase(kDrop, "drop.toml").settings.physics.surfaceTension_Nm, 0.0);  // absent: off
   const auto negative = errorOf(edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\nsurface_tension = -0.07"));
   EXPECT_TRUE(hasProblem(negative, {"physics.surface_tension = -0.07 N/m: must be >= 0"}));
+  EXPECT_EQ(parseCase(with, "drop.toml").settings.physics.surfaceTensionModel, sph::SurfaceTensionModel::Csf);  // default
+  const std::string cohesion = edited(with, "surface_tension = 0.07", "surface_tension = 0.07\nsurface_tension_model = \"cohesion\"");
+  EXPECT_EQ(parseCase(cohesion, "drop.toml").settings.physics.surfaceTensionModel, sph::SurfaceTensionModel::Cohesion);
+  const auto unknown = errorOf(edited(with, "surface_tension = 0.07", "surface_tension = 0.07\nsurface_tension_model = \"pairwise\""));
+  EXPECT_TRUE(hasProblem(unknown, {"physics.surface_tension_model = \"pairwise\"", "must be one of \"csf\", \"cohesion\""}));
 }
 
 TEST(CaseFileErrors, BadDt) {
