@@ -210,6 +210,61 @@ def _drop_centre_and_radius(f, dim):
     return fl, x, centre, R
 
 
+def _cubic_grad_factor(r, h, dim):
+    """W'(r) / r of the cubic spline (kernels/cubic_spline.hpp), support 2h."""
+    q = r / h
+    s = 10.0 / (7.0 * math.pi * h * h) if dim == 2 else 1.0 / (math.pi * h**3)
+    dw = np.where(q < 1, -3.0 * q + 2.25 * q * q, np.where(q < 2, -0.75 * (2 - q) ** 2, 0.0))
+    return s * dw / (h * r)
+
+
+def _cohesion(case):
+    """(s, p_c): the cohesion force's strength (N per pair) and mean-field bulk virial (Pa), as
+    kernels/cohesion.hpp derives them: h_c = 2h, n = 1/dx^D."""
+    dim = case["case"]["dimension"]
+    dx = case["numerics"]["spacing"]
+    hc = 2.0 * case["numerics"].get("smoothing_ratio", 1.3) * dx
+    U = 1.5 * math.pi
+    moment = {2: -U * U + 2.0, 3: -U**3 + 6.0 * U + 6.0, 4: -U**4 + 12.0 * U * U - 24.0}
+    force_moment = {k: v / U ** (k + 1) for k, v in moment.items()}
+    c = -force_moment[3] / 3.0 if dim == 2 else -math.pi / 8.0 * force_moment[4]
+    n = dx ** -dim
+    s = case["physics"]["surface_tension"] / (c * n * n * hc ** (dim + 2))
+    virial = (math.pi / 2.0 * force_moment[2] if dim == 2 else 2.0 * math.pi / 3.0 * force_moment[3]) * s * n * n * hc ** (dim + 1)
+    return s, virial
+
+
+def _virial_pressures(f, case, inner_mask):
+    """The mechanical pressure of the inner fluid, p = sum_i sum_j x_ij . F_ij / (2 D sum_i V_i) over
+    its particles i (j: every fluid neighbour), with F_ij the pair forces of the step at rest: the
+    symmetric pressure term m_i m_j (p_i/rho_i^2 + p_j/rho_j^2) (-grad_i W_ij) and the cohesion.
+    Returns (total, cohesion's part, pressure term's part), each in Pa."""
+    from scipy.spatial import cKDTree
+
+    if case["numerics"].get("kernel", "cubic_spline") != "cubic_spline":
+        raise RuntimeError("the mechanical pressure is written for the cubic spline only")
+    dim = case["case"]["dimension"]
+    h = case["numerics"].get("smoothing_ratio", 1.3) * case["numerics"]["spacing"]
+    s, _ = _cohesion(case)
+    fl = f.fluid()
+    x = f.x[fl, :dim]
+    m, rho, p = f.arrays["mass"][fl], f.arrays["density"][fl], f.arrays["pressure"][fl]
+    pairs = cKDTree(x).query_pairs(2.0 * h, output_type="ndarray")
+    i, j = pairs[:, 0], pairs[:, 1]
+    r = np.linalg.norm(x[i] - x[j], axis=1)
+    w_pressure = -m[i] * m[j] * (p[i] / rho[i] ** 2 + p[j] / rho[j] ** 2) * _cubic_grad_factor(r, h, dim) * r * r
+    w_cohesion = s * np.cos(1.5 * math.pi * r / (2.0 * h)) * r
+    idx = np.nonzero(inner_mask)[0]
+    volume = np.sum(m[idx] / rho[idx])
+
+    def over_inner(w):  # each pair's x_ij . F_ij counted at i and at j
+        per = np.bincount(i, w, len(x)) + np.bincount(j, w, len(x))
+        return float(np.sum(per[idx]) / (2.0 * dim * volume))
+
+    vp, vc = over_inner(w_pressure), over_inner(w_cohesion)
+    return vp + vc, vc, vp
+
+
 def laplace_disc(run_dir, settled_fraction=0.25):
     """The static drop's inside pressure against the Laplace pressure (analytic.laplace_pressure):
     in each frame of the last quarter of the run, the mean pressure of the fluid particles within
@@ -219,18 +274,22 @@ def laplace_disc(run_dir, settled_fraction=0.25):
     case = run_case(run_dir)
     dim = case["case"]["dimension"]
     sigma = case["physics"]["surface_tension"]
+    cohesion = case["physics"].get("surface_tension_model", "csf") == "cohesion"
     all_frames = frames(run_dir)
     t_end = all_frames[-1].time
     late = [f for f in all_frames if f.time >= (1.0 - settled_fraction) * t_end]
-    inner, exact, kappa_surface = [], [], []
+    inner, exact, kappa_surface, mechanical = [], [], [], []
     for f in late:
         fl, x, centre, R = _drop_centre_and_radius(f, dim)
         r = np.linalg.norm(x - centre, axis=1)
         p = f.arrays["pressure"][fl]
         inner.append(float(np.mean(p[r < 0.5 * R])))
         exact.append(analytic.laplace_pressure(sigma, R, dim))
-        flag = f.arrays["surface_flag"][fl] > 0.5
-        kappa_surface.append(float(np.mean(f.arrays["curvature"][fl][flag]) * R / (dim - 1)))
+        if cohesion:
+            mechanical.append(_virial_pressures(f, case, r < 0.5 * R))
+        else:
+            flag = f.arrays["surface_flag"][fl] > 0.5
+            kappa_surface.append(float(np.mean(f.arrays["curvature"][fl][flag]) * R / (dim - 1)))
     p_mean, p_exact = float(np.mean(inner)), float(np.mean(exact))
     out = {
         "t_end": t_end,
@@ -241,13 +300,46 @@ def laplace_disc(run_dir, settled_fraction=0.25):
         "laplace_signed_error": (p_mean - p_exact) / p_exact,
         # How settled: the spread of the inner pressure over the averaged frames.
         "pressure_spread": (max(inner) - min(inner)) / p_exact,
-        # The surface particles' mean curvature over the exact one (1/R in 2D, 2/R in 3D: as printed, / (D-1)).
-        "surface_curvature_over_exact": float(np.mean(kappa_surface)),
     }
+    if cohesion:
+        # The EOS pressure holds the cohesion's bulk tension as well (kernels/cohesion.hpp): compare the
+        # mechanical pressure, the virial of every pair force, with the Laplace pressure instead.
+        p_mech, virial_cohesion, virial_pressure = (float(np.mean(m)) for m in zip(*mechanical))
+        out["pressure_mechanical_inner"] = p_mech
+        out["laplace_mechanical_signed_error"] = (p_mech - p_exact) / p_exact
+        out["laplace_mechanical_error"] = abs(p_mech - p_exact) / p_exact
+        # The same with the EOS pressure taken for the pressure forces' virial.
+        out["laplace_eos_plus_virial_signed_error"] = (p_mean + virial_cohesion - p_exact) / p_exact
+        out["cohesion_virial_over_exact"] = virial_cohesion / p_exact
+        out["pressure_virial_over_eos"] = virial_pressure / p_mean
+        out["cohesion_virial_mean_field_over_exact"] = _cohesion(case)[1] / p_exact
+    else:
+        # The surface particles' mean curvature over the exact one (1/R in 2D, 2/R in 3D: as printed, / (D-1)).
+        out["surface_curvature_over_exact"] = float(np.mean(kappa_surface))
+    # Clustering: the closest pair over the run (issue 19: users report clumps with pairwise forces).
+    out["min_pair_over_dx"] = float(np.nanmin(timeseries(run_dir)["min_pair_distance_over_dx"]))
     if "radius" in case["fluid"][0]:
         nominal = analytic.laplace_pressure(sigma, case["fluid"][0]["radius"], dim)
         out["laplace_error_nominal_radius"] = abs(p_mean - nominal) / nominal
     return out
+
+
+def _surface_flag(f, case):
+    """The engine's free-surface flag (passes/surface_normal.hpp) for a run whose model does not
+    write it: div r = -sum_j V_j x_ij . grad_i W_ij below 0.75 D, over the fluid."""
+    from scipy.spatial import cKDTree
+
+    dim = case["case"]["dimension"]
+    h = case["numerics"].get("smoothing_ratio", 1.3) * case["numerics"]["spacing"]
+    fl = f.fluid()
+    x = f.x[fl, :dim]
+    vol = f.arrays["mass"][fl] / f.arrays["density"][fl]
+    pairs = cKDTree(x).query_pairs(2.0 * h, output_type="ndarray")
+    i, j = pairs[:, 0], pairs[:, 1]
+    r = np.linalg.norm(x[i] - x[j], axis=1)
+    g = -_cubic_grad_factor(r, h, dim) * r * r
+    div_r = np.bincount(i, g * vol[j], len(x)) + np.bincount(j, g * vol[i], len(x))
+    return div_r < 0.75 * dim
 
 
 def square_to_circle(run_dir):
@@ -260,7 +352,7 @@ def square_to_circle(run_dir):
     out = {}
     for label, f in (("start", all_frames[0]), ("end", all_frames[-1])):
         fl, x, centre, _ = _drop_centre_and_radius(f, dim)
-        flag = f.arrays["surface_flag"][fl] > 0.5
+        flag = f.arrays["surface_flag"][fl] > 0.5 if "surface_flag" in f.arrays else _surface_flag(f, case)
         r = np.linalg.norm(x[flag] - centre, axis=1)
         out[f"radius_spread_{label}"] = float(np.ptp(r) / np.mean(r))
         out[f"radius_std_{label}"] = float(np.std(r) / np.mean(r))
