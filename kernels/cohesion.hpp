@@ -10,7 +10,7 @@
 /// s from sigma (mean field: particles at the number density n, uncorrelated). Two half-spaces
 /// z < 0 and z > 0 in contact interact with the energy per unit area
 ///   E = n^2 integral_0^inf z Phi(z) dz,   Phi(z) = phi integrated over a plane at distance z
-/// (a pair z apart across the cut occurs z times per unit area). Separating them makes two
+/// (of the pairs z apart along the normal, a fraction z per unit depth straddles the cut). Separating them makes two
 /// surfaces, 2 sigma = -E. Over the half-space about one particle (z = r cos theta), then by
 /// parts with phi' = -F:
 ///   2D: sigma = -n^2 integral_0^h_c r^2 phi dr       = -(n^2 / 3) integral_0^h_c r^3 F dr
@@ -19,7 +19,8 @@
 /// I_k = integral_0^U u^k cos u du in closed form (sin U = -1, cos U = 0). The same mean field
 /// gives the force's share of the bulk pressure, its virial (< 0 with s > 0: a tension),
 ///   p_c = (n^2 / (2 D)) integral F(r) r d^D r = (pi n^2 / 2) integral r^2 F dr (2D), (2 pi n^2 / 3) integral r^3 F dr (3D).
-/// In a drop at rest the equation of state's pressure balances it: p_eos + p_c = (D - 1) sigma / R.
+/// In a drop at rest the equation of state's pressure balances it, p_eos + p_c = (D - 1) sigma / R, in
+/// the mean field; why the particles' inner stress is not that uniform: bench/results/surface_tension.md.
 #include <cmath>
 #include <numbers>
 
