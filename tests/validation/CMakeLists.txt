@@ -84,9 +84,10 @@ sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.03 pressure_spread
 sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.06")
 # The Laplace disc at R/10 with the pairwise cohesion (kernels/cohesion.hpp; c0 = 15 m/s keeps its bulk
 # tension's compression under 1%): a regression band about the model's own error in its mechanical
-# pressure (bench/results/surface_tension.md), which fails a force 15% off in strength or none; 0.5 dx flags clumps.
+# pressure (-24%, bench/results/surface_tension.md), which the force 15% stronger or weaker leaves (-18%, -34%)
+# and no force too; 0.5 dx flags clumps.
 sph_accuracy_test(laplace_disc_cohesion laplace_disc
-  "laplace_mechanical_signed_error>=-0.32 laplace_mechanical_signed_error<=-0.16 min_pair_over_dx>=0.5"
+  "laplace_mechanical_signed_error>=-0.28 laplace_mechanical_signed_error<=-0.20 min_pair_over_dx>=0.5"
   --set numerics.spacing=1e-4 --set physics.sound_speed=15.0 --set physics.surface_tension_model=\"cohesion\")
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
