@@ -192,11 +192,13 @@ class CaseValidator {
     // Molteni & Colagrossi's delta is about 0.1; above 1 the diffusion dominates the continuity equation.
     p.densityDiffusion = r.number("density_diffusion", "", Need::Optional, inClosedRange(0.0, 1.0)).value_or(0.0);
     p.surfaceTension_Nm = r.number("surface_tension", "N/m", Need::Optional, kNonNegative).value_or(0.0);
-    p.surfaceTensionModel = r.choice<SurfaceTensionModel>("surface_tension_model",
-                                                          {{"csf", SurfaceTensionModel::Csf},
-                                                           {"cohesion", SurfaceTensionModel::Cohesion}},
-                                                          Need::Optional)
-                                .value_or(SurfaceTensionModel::Csf);
+    const auto model = r.choice<SurfaceTensionModel>("surface_tension_model",
+                                                     {{"csf", SurfaceTensionModel::Csf},
+                                                      {"cohesion", SurfaceTensionModel::Cohesion}},
+                                                     Need::Optional);
+    p.surfaceTensionModel = model.value_or(SurfaceTensionModel::Csf);
+    if (model && !(p.surfaceTension_Nm > 0.0))
+      r.fail("surface_tension_model", "", "only applies with physics.surface_tension > 0");
     r.reportUnknown();
   }
 

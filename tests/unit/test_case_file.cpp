@@ -404,6 +404,8 @@ TEST(CaseFileErrors, SurfaceTension) {
   EXPECT_EQ(parseCase(cohesion, "drop.toml").settings.physics.surfaceTensionModel, sph::SurfaceTensionModel::Cohesion);
   const auto unknown = errorOf(edited(with, "surface_tension = 0.07", "surface_tension = 0.07\nsurface_tension_model = \"pairwise\""));
   EXPECT_TRUE(hasProblem(unknown, {"physics.surface_tension_model = \"pairwise\"", "must be one of \"csf\", \"cohesion\""}));
+  const auto withoutSigma = errorOf(edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\nsurface_tension_model = \"cohesion\""));
+  EXPECT_TRUE(hasProblem(withoutSigma, {"physics.surface_tension_model", "only applies with physics.surface_tension > 0"}));
 }
 
 TEST(CaseFileErrors, BadDt) {
