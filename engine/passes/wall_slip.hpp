@@ -20,9 +20,8 @@
 ///   u_s = lambda P A / (1 + lambda b),
 /// which is no-slip for lambda -> 0 and zero wall shear (free slip) for lambda -> infinity. The wall
 /// shear that wallStressPass then finds is eta u_s / lambda. n is the wall's unit normal into the
-/// fluid, from each wall particle to its own dummies (computed once: walls do not move). Where the
-/// fluid is too sparse to trust the gradient (det L below a tenth of a half-space's, as in
-/// wall_stress.hpp) u_s = 0.
+/// fluid (wall_normal.hpp). Where the fluid is too sparse to trust the gradient (det L below a
+/// tenth of a half-space's, as in wall_stress.hpp) u_s = 0.
 /// Only the wall particles `visits` lists are computed (wall_activity.hpp), and their dummies.
 /// Reads x, vPred, m, rhoPred (fluid), v (walls: their surface velocity); writes vPred (wall, dummy).
 #include <Eigen/Dense>
@@ -36,6 +35,7 @@
 #include "engine/passes/nearest_wall.hpp"
 #include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_gradient.hpp"
+#include "engine/passes/wall_normal.hpp"
 #include "engine/particle_store.hpp"
 
 namespace sph {
@@ -48,7 +48,7 @@ class WallSlip {
   template <class Kernel>
   void apply(ParticleStore<D>& s, const CellList<D>& cells, const WallActivity<D>& visits, const Kernel& kernel) {
     using Vec = Eigen::Matrix<double, D, 1>;
-    if (normals_.size() != static_cast<std::size_t>(s.nWall)) computeNormals(s);
+    if (normals_.size() != static_cast<std::size_t>(s.nWall)) normals_ = wallNormals(s);
     const auto walls = visits.walls();
     const auto nVisits = static_cast<Eigen::Index>(walls.size());
 #pragma omp parallel for schedule(static) if (nVisits >= kMinParallelNeighbour)
@@ -75,24 +75,6 @@ class WallSlip {
   double slipLength() const { return lambda_; }
 
  private:
-  /// Unit normal into the fluid of each wall particle: the mean direction from its dummies to it.
-  void computeNormals(const ParticleStore<D>& s) {
-    using Vec = Eigen::Matrix<double, D, 1>;
-    normals_.assign(static_cast<std::size_t>(s.nWall), Vec::Zero());
-    for (std::size_t k = 0; k < s.nearestWall.size(); ++k) {
-      const Eigen::Index d = s.dummyBegin() + static_cast<Eigen::Index>(k);
-      const Eigen::Index w = s.wallBegin() + s.nearestWall[k];
-      Vec step;
-      for (int a = 0; a < D; ++a) step(a) = s.x()[a][w] - s.x()[a][d];
-      const double len = step.norm();
-      if (len > 0.0) normals_[static_cast<std::size_t>(s.nearestWall[k])] += step / len;
-    }
-    for (auto& n : normals_) {
-      const double len = n.norm();
-      if (len > 0.0) n /= len;
-    }
-  }
-
   double lambda_;  ///< slip length (m)
   std::vector<Eigen::Matrix<double, D, 1>> normals_;
 };
