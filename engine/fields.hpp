@@ -31,7 +31,7 @@ enum class Field : int {
   Position, Velocity, VelocityPred, Acceleration, Pressure, Density, DensityPred, DensityRate, Mass,
   Energy, EnergyRate, Stress, NoSlipVelocity, TransportAcceleration, TransportShift,
   PolymerStress, PolymerStressPred, PolymerStressRate, LogConformation, LogConformationPred,
-  LogConformationRate, ArtificialStress, ColourGradient, SurfaceFlag, SurfaceNormal, Curvature, Count
+  LogConformationRate, ArtificialStress, ColourGradient, SurfaceFlag, SurfaceNormal, Curvature, ContactLine, Count
 };
 inline constexpr int kFieldCount = static_cast<int>(Field::Count);
 /// The most components a field has (the 3D symmetric tensor).
@@ -82,6 +82,7 @@ inline constexpr std::array<FieldInfo, kFieldCount> kFields = {{
     {Field::SurfaceFlag,          "surface_flag",           Shape::Scalar,    Role::Derived,   true,  true,  true,  "1"},
     {Field::SurfaceNormal,        "surface_normal",         Shape::Vector,    Role::Derived,   true,  false, true,  "1"},
     {Field::Curvature,            "curvature",              Shape::Scalar,    Role::Derived,   true,  true,  true,  "1/m"},
+    {Field::ContactLine,          "contact_line",           Shape::Scalar,    Role::Derived,   true,  true,  true,  "1"},
 }};
 
 constexpr const FieldInfo& fieldInfo(Field f) { return kFields[static_cast<int>(f)]; }

@@ -24,6 +24,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   s.transportVelocity = settings.numerics.transportVelocity;
   s.wallSlip = s.walls && s.stress && settings.physics.slipLength_m > 0.0;
   s.surfaceTension = settings.physics.surfaceTension_Nm > 0.0;
+  s.contactAngle = s.walls && s.surfaceTension && settings.physics.contactAngle_deg.has_value();
   return s;
 }
 

@@ -27,6 +27,7 @@ struct Scheme {
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
   bool surfaceTension = false;       ///< surface normal, curvature and force passes (sigma > 0)
+  bool contactAngle = false;         ///< contact-angle pass on the surface normal (walls, sigma > 0, angle given)
 
 };
 

@@ -47,6 +47,9 @@ struct PhysicsSettings {
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
   double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
   double surfaceTension_Nm = 0.0;     ///< sigma of the free surface (passes/surface_tension.hpp); 0 = off
+  /// Static contact angle at the walls (degrees, through the fluid; passes/contact_angle.hpp); empty = the
+  /// wall counts as filled for the surface normal, as without wetting.
+  std::optional<double> contactAngle_deg;
 };
 
 struct NumericsSettings {

@@ -107,6 +107,7 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
   const Scheme& sc = scheme_;
   const Vec3& g = settings_.physics.gravity_ms2;
   if (sc.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
+  if (sc.contactAngle) contactAngle_.emplace(*settings_.physics.contactAngle_deg);
   // wall_velocity leaves an unvisited boundary particle's vNoSlip = vPred as it was, which holds
   // only while nothing changes a boundary particle's vPred between visits: wall_slip does.
   if (sc.wallSlip && sc.laplacianViscosity)
@@ -178,6 +179,9 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
        "", {Field::ColourGradient, Field::SurfaceFlag}},
       {"surface_normal_smoothing", sc.surfaceTension, true,
        [this, kernel](double) { surfaceNormalSmoothingPass(store_, *cells_, kernel); }, "", {Field::SurfaceNormal}},
+      // On the smoothed normals, before the curvature is taken of them.
+      {"contact_angle", sc.contactAngle, true, [this, kernel](double) { contactAngle_->apply(store_, *cells_, kernel); },
+       "", {Field::ContactLine}},
       {"surface_curvature", sc.surfaceTension, true,
        [this, kernel](double) { surfaceCurvaturePass(store_, *cells_, kernel); }, "", {Field::Curvature}},
       {"surface_tension", sc.surfaceTension, true,

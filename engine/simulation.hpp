@@ -22,6 +22,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/integrator.hpp"
 #include "engine/neighbour_list.hpp"
+#include "engine/passes/contact_angle.hpp"
 #include "engine/passes/particle_shifting.hpp"
 #include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_slip.hpp"
@@ -173,6 +174,8 @@ class Simulation {
   std::optional<ParticleShifting<D>> shifting_;
   /// Navier slip at the walls (boundary.slip_length > 0); empty when off.
   std::optional<WallSlip<D>> wallSlip_;
+  /// The contact angle at the walls (boundary.contact_angle); empty when not given.
+  std::optional<ContactAngle<D>> contactAngle_;
   /// The wall and dummy particles the wall passes visit this step (the wall_activity pass).
   WallActivity<D> wallActivity_;
   std::vector<StepPass> step_;

@@ -89,6 +89,7 @@ class CaseValidator {
     readFluids(r);
     readWalls(r);
     checkSlipLength();
+    checkContactAngle();
     r.reportUnknown();
   }
 
@@ -108,6 +109,19 @@ class CaseValidator {
     else if (p.viscousForm != ViscousForm::StressTensor)
       problems_.push_back(fmt::format("{}: needs physics.viscous_form = \"stress_tensor\" (the slip sets the "
                                       "walls' stress, which the laplacian form does not use)", key));
+  }
+
+  /// A contact angle needs a wall to meet and the surface tension whose normal it turns
+  /// (passes/contact_angle.hpp).
+  void checkContactAngle() {
+    const PhysicsSettings& p = settings().physics;
+    if (!p.contactAngle_deg) return;
+    const std::string key = fmt::format("boundary.contact_angle = {} degrees", plain(*p.contactAngle_deg));
+    if (settings().walls.empty())
+      problems_.push_back(fmt::format("{}: the case has no [[wall]] for the fluid to meet", key));
+    if (p.surfaceTension_Nm <= 0.0)
+      problems_.push_back(fmt::format("{}: needs physics.surface_tension > 0 (the angle is imposed on the "
+                                      "surface-tension force's normal)", key));
   }
 
   /// A top-level section; an absent or broken one reads as empty so its keys still get checked.
@@ -373,6 +387,9 @@ class CaseValidator {
     TableReader r(t, "boundary", problems_);
     settings().physics.clampWallPressure = r.boolean("clamp_negative_pressure").value_or(false);
     if (auto v = r.number("slip_length", "m", Need::Optional, kNonNegative)) settings().physics.slipLength_m = *v;
+    // 0 and 180 degrees are a film and a drop touching at a point: no contact line to hold.
+    const Rule openAngle{[](double v) { return v > 0.0 && v < 180.0; }, "must be in (0, 180)"};
+    settings().physics.contactAngle_deg = r.number("contact_angle", "degrees", Need::Optional, openAngle);
     r.reportUnknown();
   }
 

@@ -603,6 +603,22 @@ TEST(CaseFileErrors, SlipLength) {
   EXPECT_TRUE(hasProblem(inviscid, {"boundary.slip_length = 0.0001 m", "needs physics.viscosity > 0"}));
 }
 
+TEST(CaseFileErrors, ContactAngle) {
+  const std::string wetting = edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\nsurface_tension = 0.07");
+  const auto withAngle = [&](const std::string& base, const std::string& angle) {
+    return edited(base, "interval = 0.002", "interval = 0.002\n\n[boundary]\ncontact_angle = " + angle);
+  };
+  EXPECT_EQ(parseCase(withAngle(wetting, "60"), "drop.toml").settings.physics.contactAngle_deg, 60.0);
+  EXPECT_FALSE(parseCase(wetting, "drop.toml").settings.physics.contactAngle_deg.has_value());  // absent: none
+  EXPECT_TRUE(hasProblem(errorOf(withAngle(wetting, "0")), {"boundary.contact_angle = 0 degrees: must be in (0, 180)"}));
+  EXPECT_TRUE(hasProblem(errorOf(withAngle(wetting, "180")), {"boundary.contact_angle = 180 degrees: must be in (0, 180)"}));
+  EXPECT_TRUE(hasProblem(errorOf(withAngle(wetting, "-30")), {"boundary.contact_angle = -30 degrees: must be in (0, 180)"}));
+  const std::string noWall = withAngle(wetting, "60").substr(0, withAngle(wetting, "60").find("[[wall]]"));
+  EXPECT_TRUE(hasProblem(errorOf(noWall), {"boundary.contact_angle = 60 degrees", "no [[wall]] for the fluid to meet"}));
+  EXPECT_TRUE(hasProblem(errorOf(withAngle(std::string(kDrop), "60")),
+                         {"boundary.contact_angle = 60 degrees", "needs physics.surface_tension > 0"}));
+}
+
 TEST(CaseFileErrors, PolymerViscosityAndRelaxationTime) {
   const std::string polymer =
       edited(kDrop, "viscosity = 4.0", "viscosity = 4.0\npolymer_viscosity = 2.0\nrelaxation_time = 0.01");
