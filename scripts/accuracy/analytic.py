@@ -304,6 +304,19 @@ def laplace_pressure(sigma, R, dimension):
     return (1.0 if dimension == 2 else 2.0) * sigma / R
 
 
+# --- Sessile drop: a circular cap on a flat wall (2D) -------------------------------------------------------
+def circular_cap(area, theta_rad):
+    """The 2D cap of area `area` meeting its wall at theta (through the liquid): its radius
+    R = sqrt(A / (theta - sin theta cos theta)), base half-width R sin theta and height R (1 - cos theta)."""
+    R = math.sqrt(area / (theta_rad - math.sin(theta_rad) * math.cos(theta_rad)))
+    return R, R * math.sin(theta_rad), R * (1.0 - math.cos(theta_rad))
+
+
+def cap_angle_from_height_base(height, base_width):
+    """A circular cap's contact angle from its height and base width: tan(theta / 2) = 2 H / base."""
+    return 2.0 * math.atan2(2.0 * height, base_width)
+
+
 # --- Self-check -------------------------------------------------------------------------------------------
 def _half_digit(printed):
     """Half a unit of the last printed digit of a number written as a string."""

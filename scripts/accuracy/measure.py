@@ -4,7 +4,7 @@
 usage: /usr/bin/python3 scripts/accuracy/measure.py CASE RUN_DIR [--check METRIC<=TOL|METRIC>=TOL ...] [--json]
 
 CASE is one of: hydrostatic, poiseuille, couette, oldroyd_b_poiseuille, poiseuille_slip, taylor_green, elliptical_drop, dam_break,
-laplace_disc, square_to_circle, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
+laplace_disc, square_to_circle, sessile_drop, drop_impact, gravity_current. Prints `metric = value` lines (or one JSON object with --json). Each --check
 fails the command (exit 1) when the metric is above (<=) or below (>=) its bound or not finite.
 """
 import argparse
@@ -266,6 +266,70 @@ def square_to_circle(run_dir):
         out[f"radius_std_{label}"] = float(np.std(r) / np.mean(r))
     out.update(laplace_disc(run_dir))
     return out
+
+
+def _circle_fit(x, y):
+    """Least-squares circle through points (Kasa: x^2 + y^2 + a x + b y + c = 0): centre, radius, rms distance."""
+    A = np.column_stack([x, y, np.ones_like(x)])
+    a, b, c = np.linalg.lstsq(A, -(x**2 + y**2), rcond=None)[0]
+    xc, yc = -a / 2.0, -b / 2.0
+    R = math.sqrt(xc**2 + yc**2 - c)
+    return xc, yc, R, float(np.sqrt(np.mean((np.hypot(x - xc, y - yc) - R) ** 2)))
+
+
+def _cap_angles(f, wall_y, dx, band):
+    """One frame of a 2D drop on the wall y = wall_y: the contact angle (degrees) from its height and base
+    (tan(theta/2) = 2 H / base) and from a circle fitted to its surface particles more than `band` above
+    the wall (cos theta = (wall_y - y_centre) / R). The interface lies half a spacing beyond the outermost
+    particle centres, as a lattice block's cells end dx/2 beyond its outer rows: H = max y + dx/2, the base
+    the first row's (y < dx) extent + dx, the fitted radius + dx/2."""
+    fl = f.fluid()
+    x, y = f.x[fl, 0], f.x[fl, 1] - wall_y
+    height = float(np.max(y)) + 0.5 * dx
+    first_row = y < dx
+    base = float(np.ptp(x[first_row])) + dx
+    flag = (f.arrays["surface_flag"][fl] > 0.5) & (y > band)
+    _, yc, R, rms = _circle_fit(x[flag], y[flag])
+    R += 0.5 * dx
+    fit = math.degrees(math.acos(max(-1.0, min(1.0, -yc / R))))
+    return math.degrees(analytic.cap_angle_from_height_base(height, base)), fit, height, base, R, rms
+
+
+def sessile_drop(run_dir, settled_fraction=0.25):
+    """A drop on a flat wall (a [[wall]] segment with normal +y) against the circular cap of its
+    boundary.contact_angle (analytic.circular_cap): the angle from the cap's height and base and from a
+    circle fit (_cap_angles), each the mean over the frames of the last quarter of the run; their drift
+    (last frame minus the first averaged one) says whether it has settled. The circle fit leaves out the
+    band 2h above the wall where the contact-angle pass turns the normal (passes/contact_angle.hpp)."""
+    case = run_case(run_dir)
+    theta = case.get("boundary", {}).get("contact_angle", 90.0)
+    dx = case["numerics"]["spacing"]
+    band = 2.0 * case["numerics"]["smoothing_ratio"] * dx
+    wall_y = case["wall"][0]["from"][1]
+    all_frames = frames(run_dir)
+    t_end = all_frames[-1].time
+    late = [f for f in all_frames if f.time >= (1.0 - settled_fraction) * t_end]
+    rows = np.array([_cap_angles(f, wall_y, dx, band) for f in late])
+    last = late[-1]
+    fl = last.fluid()
+    area = float(np.sum(last.arrays["mass"][fl] / last.arrays["density"][fl]))
+    R_cap, half_base_cap, height_cap = analytic.circular_cap(area, math.radians(theta))
+    hb, fit = float(np.mean(rows[:, 0])), float(np.mean(rows[:, 1]))
+    return {
+        "t_end": t_end,
+        "frames_averaged": len(late),
+        "contact_angle_set": float(theta),
+        "angle_start": _cap_angles(all_frames[0], wall_y, dx, band)[0],
+        "angle_height_base": hb,
+        "angle_circle_fit": fit,
+        "angle_error": abs(hb - theta),
+        "angle_fit_error": abs(fit - theta),
+        "angle_drift": float(rows[-1, 0] - rows[0, 0]),
+        "height_over_cap": float(np.mean(rows[:, 2])) / height_cap,
+        "base_over_cap": float(np.mean(rows[:, 3])) / (2.0 * half_base_cap),
+        "fit_radius_over_cap": float(np.mean(rows[:, 4])) / R_cap,
+        "fit_rms_over_radius": float(np.mean(rows[:, 5] / rows[:, 4])),
+    }
 
 
 def dam_break(run_dir):
@@ -557,6 +621,7 @@ CASES = {
     "dam_break": dam_break,
     "laplace_disc": laplace_disc,
     "square_to_circle": square_to_circle,
+    "sessile_drop": sessile_drop,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
     "drop_impact_oldroydb": drop_impact_oldroydb,

@@ -44,6 +44,15 @@ expect unknown_polymer_form 2 'physics.polymer_form = "log": must be one of "str
   "$sph" run "$src/cases/oldroyd_b_poiseuille.toml" --set 'physics.polymer_form="log"' "${onto[@]}"
 expect negative_surface_tension 2 "physics.surface_tension = -0.07 N/m: must be >= 0" \
   "$sph" run "$drop" --set physics.surface_tension=-0.07 "${onto[@]}"
+sessile=$src/cases/sessile_drop.toml
+expect contact_angle_zero 2 "boundary.contact_angle = 0 degrees: must be in (0, 180)" \
+  "$sph" run "$sessile" --set boundary.contact_angle=0 "${onto[@]}"
+expect contact_angle_180 2 "boundary.contact_angle = 180 degrees: must be in (0, 180)" \
+  "$sph" run "$sessile" --set boundary.contact_angle=180 "${onto[@]}"
+expect contact_angle_no_wall 2 "boundary.contact_angle = 60 degrees: the case has no \[\[wall\]\] for the fluid to meet" \
+  "$sph" run "$src/cases/laplace_disc.toml" --set boundary.contact_angle=60 "${onto[@]}"
+expect contact_angle_no_surface_tension 2 "boundary.contact_angle = 60 degrees: needs physics.surface_tension > 0" \
+  "$sph" run "$sessile" --set boundary.contact_angle=60 --set physics.surface_tension=0 "${onto[@]}"
 expect existing_folder 2 "pass --force to overwrite" "$sph" run "$drop" "${quick[@]}" --out "$out/earlier"
 
 # A place nobody can create a folder in, root included (procfs).

@@ -82,6 +82,16 @@ sph_accuracy_test(laplace_disc laplace_disc "laplace_error<=0.08 pressure_spread
 # disc's, above). A force too weak to round the square in the run leaves the std near 11%, a missing
 # one p = 0; 1% (2 x the measured) and 10% fail those with room for round-off. (Not the issue's 2%.)
 sph_accuracy_test(square_to_circle square_to_circle "radius_std_end<=0.01 laplace_error<=0.10")
+# Static contact angle (cases/sessile_drop.toml at R/10, passes/contact_angle.hpp): the 2 mm x 0.8 mm
+# patch on the Laplacian viscosity's no-slip wall keeps its contact line nearly pinned (its base moves
+# 4%), so the drop does not reach the set angle (bench/results/surface_tension.md, Wetting). Measured at
+# t = 40 ms, height-base and circle-fit angles: 60 degrees set: 82.9 / 74.5; 120 set: 96.4 / 101.0; no
+# contact angle: 86.6 / 79.4. A guard that the pass turns the drop the right way, not the issue's 5
+# degrees: each bound sits about half-way between the measured and the no-model angle.
+sph_accuracy_test(sessile_drop_60 sessile_drop "angle_height_base<=85 angle_circle_fit<=77"
+  --set numerics.spacing=1e-4 --set boundary.contact_angle=60)
+sph_accuracy_test(sessile_drop_120 sessile_drop "angle_height_base>=92 angle_circle_fit>=90"
+  --set numerics.spacing=1e-4 --set boundary.contact_angle=120)
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
