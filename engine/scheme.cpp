@@ -26,6 +26,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   const bool tension = settings.physics.surfaceTension_Nm > 0.0;
   s.surfaceTension = tension && settings.physics.surfaceTensionModel == SurfaceTensionModel::Csf;
   s.cohesion = tension && settings.physics.surfaceTensionModel == SurfaceTensionModel::Cohesion;
+  s.contactAngle = s.walls && s.surfaceTension && settings.physics.contactAngle_deg.has_value();
   return s;
 }
 

@@ -28,6 +28,7 @@ struct Scheme {
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
   bool surfaceTension = false;       ///< the CSF's surface normal, curvature and force passes (sigma > 0, model csf)
   bool cohesion = false;             ///< the pairwise cohesion pass instead (sigma > 0, model cohesion)
+  bool contactAngle = false;         ///< contact-angle pass on the surface normal (walls, CSF, angle given)
   /// The velocity gradient and hydro (stress), the transport passes and the four surface passes
   /// walk the step's pairs: listed once (with a skin, not every step), not scanned per pass.
   bool neighbourList() const { return stress || transportVelocity || surfaceTension; }

@@ -52,8 +52,11 @@ struct PhysicsSettings {
   double slipLength_m = 0.0;         ///< Navier slip length at the walls (passes/wall_slip.hpp); 0 = no-slip, the paper's
   bool computeEnergy = true;          ///< run the energy pass and keep the e field
   double densityDiffusion = 0.0;      ///< delta-SPH coefficient delta (0 = term off)
-  double surfaceTension_Nm = 0.0;     ///< sigma of the free surface; 0 = off
+  double surfaceTension_Nm = 0.0;     ///< sigma of the free surface (passes/surface_tension.hpp); 0 = off
   SurfaceTensionModel surfaceTensionModel = SurfaceTensionModel::Csf;  ///< how it acts, with sigma > 0
+  /// Static contact angle at the walls (degrees, through the fluid; passes/contact_angle.hpp); empty = the
+  /// wall counts as filled for the surface normal, as without wetting.
+  std::optional<double> contactAngle_deg;
 };
 
 struct NumericsSettings {

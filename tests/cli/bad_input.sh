@@ -48,6 +48,17 @@ expect negative_surface_tension 2 "physics.surface_tension = -0.07 N/m: must be 
   "$sph" run "$drop" --set physics.surface_tension=-0.07 "${onto[@]}"
 expect unknown_surface_tension_model 2 'physics.surface_tension_model = "pairwise": must be one of "csf", "cohesion"' \
   "$sph" run "$drop" --set physics.surface_tension=0.07 --set 'physics.surface_tension_model="pairwise"' "${onto[@]}"
+sessile=$src/cases/sessile_drop.toml
+expect contact_angle_zero 2 "boundary.contact_angle = 0 degrees: must be in (0, 180)" \
+  "$sph" run "$sessile" --set boundary.contact_angle=0 "${onto[@]}"
+expect contact_angle_180 2 "boundary.contact_angle = 180 degrees: must be in (0, 180)" \
+  "$sph" run "$sessile" --set boundary.contact_angle=180 "${onto[@]}"
+expect contact_angle_no_wall 2 "boundary.contact_angle = 60 degrees: the case has no \[\[wall\]\] for the fluid to meet" \
+  "$sph" run "$src/cases/laplace_disc.toml" --set boundary.contact_angle=60 "${onto[@]}"
+expect contact_angle_with_cohesion 2 'boundary.contact_angle = 60 degrees: needs physics.surface_tension_model = "csf"' \
+  "$sph" run "$sessile" --set boundary.contact_angle=60 --set 'physics.surface_tension_model="cohesion"' "${onto[@]}"
+expect contact_angle_no_surface_tension 2 "boundary.contact_angle = 60 degrees: needs physics.surface_tension > 0" \
+  "$sph" run "$sessile" --set boundary.contact_angle=60 --set physics.surface_tension=0 "${onto[@]}"
 expect existing_folder 2 "pass --force to overwrite" "$sph" run "$drop" "${quick[@]}" --out "$out/earlier"
 
 # A place nobody can create a folder in, root included (procfs).
