@@ -101,6 +101,33 @@ def step_limit(work, U, eta, dx, alpha, delta):
     return float(m.group(1)), int(re.search(r"= (\d+) particles", out).group(1))
 
 
+def run_sweep(jobs, run_one, workers, prefix):
+    """run_one(sph, work, job) for every job, `workers` at a time, on a private copy of build/sph in a
+    temporary folder (removed after): a rebuild during the sweep must not pull the binary from under
+    the runs. Returns the rows in the jobs' order and the sweep's wall time (s). Used by the map's
+    other axes (stability_weissenberg.py, stability_weber.py)."""
+    sph_built = os.path.join(ROOT, "build", "sph")
+    if not os.access(sph_built, os.X_OK):
+        sys.exit(f"{sph_built} not found: build first (bash scripts/setup.sh)")
+    work = tempfile.mkdtemp(prefix=prefix)
+    sph = os.path.join(work, "sph")
+    shutil.copy2(sph_built, sph)
+    t0 = time.time()
+    try:
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            rows = list(pool.map(lambda j: run_one(sph, work, j), jobs))
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return rows, time.time() - t0
+
+
+def write_csv(rows, path, fields):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+
+
 def classify(stderr):
     if "non-finite" in stderr:
         return "NaN/Inf"

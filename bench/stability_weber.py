@@ -17,22 +17,19 @@ Writes bench/results/stability_weber.csv and .md.
 usage: bench/stability --weber [--jobs N] [--spacing DX ...] [--end T]
 """
 import argparse
-import csv
 import math
 import os
 import re
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "scripts", "accuracy"))
 import measure  # noqa: E402
-from stability import MIN_PAIR, classify  # noqa: E402
+from stability import MIN_PAIR, classify, run_sweep, write_csv  # noqa: E402
 
 CASE = os.path.join(ROOT, "cases", "drop_impact.toml")
 RHO, U, D = 1000.0, 1.0, 0.02  # the case file's density (kg/m^3), impact speed (m/s) and diameter (m)
@@ -132,27 +129,12 @@ def main():
     ap.add_argument("--spacing", type=float, nargs="+", default=[8e-4, 4e-4])
     ap.add_argument("--end", type=float, default=4.0, help="T = t U / D to run to")
     a = ap.parse_args()
-    sph_built = os.path.join(ROOT, "build", "sph")
-    if not os.access(sph_built, os.X_OK):
-        sys.exit(f"{sph_built} not found: build first (bash scripts/setup.sh)")
-    work = tempfile.mkdtemp(prefix="sph_stability_we_")
-    # A private copy of the binary: a rebuild during the sweep must not pull it from under the runs.
-    sph = os.path.join(work, "sph")
-    shutil.copy2(sph_built, sph)
     # The slow runs (finest spacing, surface tension on) first, so the pool ends together.
     jobs = [(cure, dx, we, a.end) for dx in sorted(a.spacing) for cure in CURES for we in WEBER]
-    t0 = time.time()
-    try:
-        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            rows = list(pool.map(lambda j: run_one(sph, work, j), jobs))
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+    rows, wall_s = run_sweep(jobs, run_one, a.jobs, "sph_stability_we_")
     results = os.path.join(HERE, "results")
-    with open(os.path.join(results, "stability_weber.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS)
-        w.writeheader()
-        w.writerows(rows)
-    write_md(rows, os.path.join(results, "stability_weber.md"), time.time() - t0, a.jobs, a.end)
+    write_csv(rows, os.path.join(results, "stability_weber.csv"), FIELDS)
+    write_md(rows, os.path.join(results, "stability_weber.md"), wall_s, a.jobs, a.end)
     print(open(os.path.join(results, "stability_weber.md")).read())
 
 

@@ -15,20 +15,17 @@ Writes bench/results/stability_weissenberg.csv and .md.
 usage: bench/stability --weissenberg [--jobs N] [--spacing DX ...] [--end T] [--forms F ...]
 """
 import argparse
-import csv
 import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "scripts", "accuracy"))
 import measure  # noqa: E402
-from stability import MIN_PAIR, classify  # noqa: E402
+from stability import MIN_PAIR, classify, run_sweep, write_csv  # noqa: E402
 
 CASE = os.path.join(ROOT, "cases", "drop_impact_oldroydb.toml")
 REFERENCE_TIME_S = 0.02  # the case's D / U
@@ -109,26 +106,11 @@ def main():
     ap.add_argument("--end", type=float, default=6.0, help="T = t U / D to run to")
     ap.add_argument("--forms", nargs="+", default=FORMS)
     a = ap.parse_args()
-    sph_built = os.path.join(ROOT, "build", "sph")
-    if not os.access(sph_built, os.X_OK):
-        sys.exit(f"{sph_built} not found: build first (bash scripts/setup.sh)")
-    work = tempfile.mkdtemp(prefix="sph_stability_wi_")
-    # A private copy of the binary: a rebuild during the sweep must not pull it from under the runs.
-    sph = os.path.join(work, "sph")
-    shutil.copy2(sph_built, sph)
     jobs = [(form, cure, dx, wi, a.end) for form in a.forms for cure in CURES for dx in a.spacing for wi in WEISSENBERG]
-    t0 = time.time()
-    try:
-        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            rows = list(pool.map(lambda j: run_one(sph, work, j), jobs))
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+    rows, wall_s = run_sweep(jobs, run_one, a.jobs, "sph_stability_wi_")
     results = os.path.join(HERE, "results")
-    with open(os.path.join(results, "stability_weissenberg.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS)
-        w.writeheader()
-        w.writerows(rows)
-    write_md(rows, os.path.join(results, "stability_weissenberg.md"), time.time() - t0, a.jobs)
+    write_csv(rows, os.path.join(results, "stability_weissenberg.csv"), FIELDS)
+    write_md(rows, os.path.join(results, "stability_weissenberg.md"), wall_s, a.jobs)
     print(open(os.path.join(results, "stability_weissenberg.md")).read())
 
 
