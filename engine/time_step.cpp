@@ -12,6 +12,20 @@
 
 namespace sph {
 
+namespace {
+
+// Each limit's coefficient, once: stepLimits computes with it and bindingRule prints it.
+constexpr double kCflCoefficient = 0.25;        // dt <= 0.25 h / (c0 + v_max)
+constexpr double kViscousCoefficient = 0.125;   // dt <= 0.125 h^2 / nu
+constexpr double kForceCoefficient = 0.25;      // dt <= 0.25 sqrt(h / a_max)
+constexpr double kElasticCoefficient = 0.25;    // dt <= 0.25 h / c_e
+constexpr double kRelaxationFraction = 0.5;     // dt <= lambda / 2
+constexpr double kCapillaryCoefficient = 0.25;  // dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma))
+
+double smoothingLength_m(const Settings& st) { return st.numerics.smoothingRatio * st.numerics.spacing_m; }
+
+}  // namespace
+
 double StepLimits::min() const { return std::min({cfl_s, viscous_s, force_s, elastic_s, relaxation_s, capillary_s}); }
 
 const char* StepLimits::binding() const {
@@ -42,41 +56,44 @@ double elasticWaveSpeed(const PhysicsSettings& ph) {
 
 std::string bindingRule(const StepLimits& lim, const Settings& st) {
   const PhysicsSettings& ph = st.physics;
-  const double h = st.numerics.smoothingRatio * st.numerics.spacing_m;
+  const double h = smoothingLength_m(st);
   const std::string_view b = lim.binding();
   if (b == "viscous")
-    return fmt::format("dt <= 0.125 h^2 / nu with h = {:.4g} m, nu = physics.viscosity / physics.density = {:.4g} m^2/s",
-                       h, ph.viscosity_Pas / ph.density_kgm3);
-  if (b == "force") return fmt::format("dt <= 0.25 sqrt(h / a_max) with h = {:.4g} m", h);
+    return fmt::format("dt <= {} h^2 / nu with h = {:.4g} m, nu = physics.viscosity / physics.density = {:.4g} m^2/s",
+                       kViscousCoefficient, h, ph.viscosity_Pas / ph.density_kgm3);
+  if (b == "force") return fmt::format("dt <= {} sqrt(h / a_max) with h = {:.4g} m", kForceCoefficient, h);
   if (b == "elastic")
-    return fmt::format("dt <= 0.25 h / c_e with h = {:.4g} m, c_e = sqrt(physics.polymer_viscosity / "
-                       "(physics.density physics.relaxation_time)) = {:.4g} m/s", h, elasticWaveSpeed(ph));
+    return fmt::format("dt <= {} h / c_e with h = {:.4g} m, c_e = sqrt(physics.polymer_viscosity / "
+                       "(physics.density physics.relaxation_time)) = {:.4g} m/s", kElasticCoefficient, h,
+                       elasticWaveSpeed(ph));
   if (b == "relaxation")
-    return fmt::format("dt <= lambda / 2 with lambda = physics.relaxation_time = {} s", ph.relaxationTime_s);
+    return fmt::format("dt <= {} lambda with lambda = physics.relaxation_time = {} s", kRelaxationFraction,
+                       ph.relaxationTime_s);
   if (b == "capillary")
-    return fmt::format("dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma)) with physics.density = {} kg/m^3, h = {:.4g} m, "
-                       "physics.surface_tension = {} N/m", ph.density_kgm3, h, ph.surfaceTension_Nm);
-  return fmt::format("dt <= 0.25 h / (c0 + v_max) with h = {:.4g} m, physics.sound_speed = {} m/s", h,
+    return fmt::format("dt <= {} sqrt(rho0 h^3 / (2 pi sigma)) with physics.density = {} kg/m^3, h = {:.4g} m, "
+                       "physics.surface_tension = {} N/m", kCapillaryCoefficient, ph.density_kgm3, h,
+                       ph.surfaceTension_Nm);
+  return fmt::format("dt <= {} h / (c0 + v_max) with h = {:.4g} m, physics.sound_speed = {} m/s", kCflCoefficient, h,
                      ph.soundSpeed_ms);
 }
 
 template <int D>
 StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
-  const double h = settings.numerics.smoothingRatio * settings.numerics.spacing_m;
+  const double h = smoothingLength_m(settings);
   const double v2max = reduceOver(s.fluid(), LargestNorm2<D>{s.v()}).value;
   const double a2max = reduceOver(s.fluid(), LargestNorm2<D>{s.dvdt()}).value;
   StepLimits lim;
-  lim.cfl_s = 0.25 * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
+  lim.cfl_s = kCflCoefficient * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
   const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;
-  if (nu > 0.0) lim.viscous_s = 0.125 * h * h / nu;
-  if (a2max > 0.0) lim.force_s = 0.25 * std::sqrt(h / std::sqrt(a2max));
+  if (nu > 0.0) lim.viscous_s = kViscousCoefficient * h * h / nu;
+  if (a2max > 0.0) lim.force_s = kForceCoefficient * std::sqrt(h / std::sqrt(a2max));
   const PhysicsSettings& ph = settings.physics;
   if (ph.polymerViscosity_Pas > 0.0 && ph.relaxationTime_s > 0.0) {
-    lim.elastic_s = 0.25 * h / elasticWaveSpeed(ph);
-    lim.relaxation_s = 0.5 * ph.relaxationTime_s;
+    lim.elastic_s = kElasticCoefficient * h / elasticWaveSpeed(ph);
+    lim.relaxation_s = kRelaxationFraction * ph.relaxationTime_s;
   }
   if (ph.surfaceTension_Nm > 0.0)
-    lim.capillary_s = 0.25 * std::sqrt(ph.density_kgm3 * h * h * h / (2.0 * std::numbers::pi * ph.surfaceTension_Nm));
+    lim.capillary_s = kCapillaryCoefficient * std::sqrt(ph.density_kgm3 * h * h * h / (2.0 * std::numbers::pi * ph.surfaceTension_Nm));
   return lim;
 }
 
