@@ -23,6 +23,7 @@ Scheme resolveScheme(const Settings& settings, bool sceneHasWalls) {
   s.artificialStress = s.stress && settings.numerics.artificialStress > 0.0;
   s.transportVelocity = settings.numerics.transportVelocity;
   s.wallSlip = s.walls && s.stress && settings.physics.slipLength_m > 0.0;
+  s.wallVelocitySlip = s.walls && s.laplacianViscosity && settings.physics.slipLength_m > 0.0;
   const bool tension = settings.physics.surfaceTension_Nm > 0.0;
   s.surfaceTension = tension && settings.physics.surfaceTensionModel == SurfaceTensionModel::Csf;
   s.cohesion = tension && settings.physics.surfaceTensionModel == SurfaceTensionModel::Cohesion;

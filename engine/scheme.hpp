@@ -26,6 +26,7 @@ struct Scheme {
   bool artificialStress = false;     ///< artificial-stress pass and its hydro term (epsilon > 0, with stress)
   bool transportVelocity = false;    ///< transport-velocity passes and fields (Adami et al. 2013)
   bool wallSlip = false;             ///< Navier slip pass (walls, stress form, slip length > 0)
+  bool wallVelocitySlip = false;     ///< the Laplacian form's wall velocity with slip (walls, slip length > 0)
   bool surfaceTension = false;       ///< the CSF's surface normal, curvature and force passes (sigma > 0, model csf)
   bool cohesion = false;             ///< the pairwise cohesion pass instead (sigma > 0, model cohesion)
   bool contactAngle = false;         ///< contact-angle pass on the surface normal (walls, CSF, angle given)

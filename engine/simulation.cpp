@@ -108,6 +108,7 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
   const Scheme& sc = scheme_;
   const Vec3& g = settings_.physics.gravity_ms2;
   if (sc.wallSlip) wallSlip_.emplace(settings_.physics.slipLength_m);
+  if (sc.laplacianViscosity) wallVelocity_.emplace(sc.wallVelocitySlip ? settings_.physics.slipLength_m : 0.0);
   if (sc.contactAngle) contactAngle_.emplace(*settings_.physics.contactAngle_deg);
   // wall_velocity leaves an unvisited boundary particle's vNoSlip = vPred as it was, which holds
   // only while nothing changes a boundary particle's vPred between visits: wall_slip does.
@@ -172,8 +173,9 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
       {"artificial_stress", sc.artificialStress, true,
        [this](double) { artificialStressPass(store_, wallActivity_, settings_.numerics.artificialStress); }, "",
        {Field::ArtificialStress}},
-      {"wall_velocity", sc.laplacianViscosity, true, [this, kernel](double) { wallVelocityPass(store_, *cells_, wallActivity_, kernel); },
-       "", {Field::NoSlipVelocity}},
+      {"wall_velocity", sc.laplacianViscosity, true,
+       [this, kernel](double) { wallVelocity_->apply(store_, *cells_, wallActivity_, kernel); },
+       sc.wallVelocitySlip ? "navier_slip" : "", {Field::NoSlipVelocity}},
       {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
       // After the hydro sweep, which sets dv/dt: the surface force adds to it.
       {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, neighbours_, kernel); },

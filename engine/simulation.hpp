@@ -26,6 +26,7 @@
 #include "engine/passes/particle_shifting.hpp"
 #include "engine/passes/wall_activity.hpp"
 #include "engine/passes/wall_slip.hpp"
+#include "engine/passes/wall_velocity.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/scheme.hpp"
 #include "engine/settings.hpp"
@@ -174,6 +175,8 @@ class Simulation {
   std::optional<ParticleShifting<D>> shifting_;
   /// Navier slip at the walls (boundary.slip_length > 0); empty when off.
   std::optional<WallSlip<D>> wallSlip_;
+  /// The Laplacian viscosity's wall velocity, no-slip or slipping; empty with the stress form.
+  std::optional<WallVelocity<D>> wallVelocity_;
   /// The contact angle at the walls (boundary.contact_angle); empty when not given.
   std::optional<ContactAngle<D>> contactAngle_;
   /// The wall and dummy particles the wall passes visit this step (the wall_activity pass).

@@ -96,8 +96,8 @@ class CaseValidator {
  private:
   Settings& settings() { return out_.settings; }
 
-  /// A slip length needs what it acts through: walls, and the stress-tensor viscosity whose wall
-  /// stress it sets (passes/wall_slip.hpp).
+  /// A slip length needs what it acts through: walls, and a viscosity (passes/wall_slip.hpp for
+  /// the stress form, wall_velocity.hpp for the Laplacian one).
   void checkSlipLength() {
     const PhysicsSettings& p = settings().physics;
     if (p.slipLength_m <= 0.0) return;
@@ -106,9 +106,6 @@ class CaseValidator {
       problems_.push_back(fmt::format("{}: the case has no [[wall]] to slip on", key));
     else if (p.viscosity_Pas <= 0.0)
       problems_.push_back(fmt::format("{}: needs physics.viscosity > 0 (an inviscid fluid slips anyway)", key));
-    else if (p.viscousForm != ViscousForm::StressTensor)
-      problems_.push_back(fmt::format("{}: needs physics.viscous_form = \"stress_tensor\" (the slip sets the "
-                                      "walls' stress, which the laplacian form does not use)", key));
   }
 
   /// A contact angle needs a wall to meet and the surface tension whose normal it turns

@@ -826,6 +826,7 @@ CASES = {
     "elliptical_drop": elliptical_drop,
     "dam_break": dam_break,
     "laplace_disc": laplace_disc,
+    "laplace_sphere": laplace_disc,  # the same measure in 3D (2 sigma / R)
     "square_to_circle": square_to_circle,
     "oscillating_drop": oscillating_drop,
     "sessile_drop": sessile_drop,

@@ -604,8 +604,9 @@ TEST(CaseFileErrors, SlipLength) {
   EXPECT_TRUE(hasProblem(negative, {"boundary.slip_length = -0.0001 m: must be >= 0"}));
   const std::string noWall = withSlip.substr(0, withSlip.find("[[wall]]"));
   EXPECT_TRUE(hasProblem(errorOf(noWall), {"boundary.slip_length = 0.0001 m", "no [[wall]] to slip on"}));
-  const auto laplacian = errorOf(edited(withSlip, "viscosity = 4.0", "viscosity = 4.0\nviscous_form = \"laplacian\""));
-  EXPECT_TRUE(hasProblem(laplacian, {"boundary.slip_length = 0.0001 m", "needs physics.viscous_form = \"stress_tensor\""}));
+  // The Laplacian viscosity slips through its wall velocity (wall_velocity.hpp).
+  const std::string laplacian = edited(withSlip, "viscosity = 4.0", "viscosity = 4.0\nviscous_form = \"laplacian\"");
+  EXPECT_EQ(parseCase(laplacian, "drop.toml").settings.physics.slipLength_m, 1e-4);
   const auto inviscid = errorOf(edited(withSlip, "viscosity = 4.0", "viscosity = 0.0"));
   EXPECT_TRUE(hasProblem(inviscid, {"boundary.slip_length = 0.0001 m", "needs physics.viscosity > 0"}));
 }

@@ -33,7 +33,7 @@ double interiorAcceleration(double smoothingRatio, const Laplacian& laplacian) {
   if constexpr (kStress) velocityGradientPass(s, cells, kernel, NewtonianLaw{eta});
   if constexpr (Laplacian::enabled) {
     s.activate(Field::NoSlipVelocity);
-    wallVelocityPass(s, cells, WallActivity<2>{}, kernel);  // no walls here: copies vPred
+    WallVelocity<2>{}.apply(s, cells, WallActivity<2>{}, kernel);  // no walls here: copies vPred
   }
   hydroPass<2, HydroTerms<kStress, false, false>>(s, cells, kernel, kernels::NoArtificialViscosity{}, laplacian,
                                                  Vec3{0, 0, 0});

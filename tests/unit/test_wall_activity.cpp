@@ -52,6 +52,7 @@ struct WallPassRun {
   ParticleStore<2> s = scene();
   CellList<2> cells{{-0.01, -0.01}, {0.08, 0.02}, 2.6e-3};
   WallSlip<2> slip{2e-3};
+  WallVelocity<2> wallVelocity{2e-3};  // slipping: its wall particles' u_s carries over between visits
   WallActivity<2> visits;
 
   /// Move the fluid by dx_m along the wall, then one step's wall passes: those of the stress form
@@ -68,7 +69,7 @@ struct WallPassRun {
       slip.apply(s, cells, visits, kernel);
       wallStressPass(s, cells, visits, kernel, NewtonianLaw{4.0});
     } else {
-      wallVelocityPass(s, cells, visits, kernel);
+      wallVelocity.apply(s, cells, visits, kernel);
     }
   }
 };

@@ -102,16 +102,27 @@ sph_accuracy_test(oscillating_drop oscillating_drop
 sph_accuracy_test(laplace_disc_cohesion laplace_disc
   "laplace_mechanical_signed_error>=-0.28 laplace_mechanical_signed_error<=-0.20 min_pair_over_dx>=0.5"
   --set numerics.spacing=1e-4 --set physics.sound_speed=15.0 --set physics.surface_tension_model=\"cohesion\")
-# Static contact angle (cases/sessile_drop.toml at R/10, passes/contact_angle.hpp): the 2 mm x 0.8 mm
-# patch on the Laplacian viscosity's no-slip wall keeps its contact line nearly pinned (its base moves
-# 4%), so the drop does not reach the set angle (bench/results/surface_tension.md, Wetting). Measured at
-# t = 40 ms, height-base and circle-fit angles: 60 degrees set: 82.9 / 74.5; 120 set: 96.4 / 101.0; no
-# contact angle: 86.6 / 79.4. A guard that the pass turns the drop the right way, not the issue's 5
-# degrees: each bound sits about half-way between the measured and the no-model angle.
-sph_accuracy_test(sessile_drop_60 sessile_drop "angle_height_base<=85 angle_circle_fit<=77"
+# Static contact angle (cases/sessile_drop.toml at R/10, passes/contact_angle.hpp, on its wall with a
+# slip length R): measured at t = 40 ms, height-base and circle-fit angles, 60 degrees set: 75.8 / 68.3;
+# 120 set: 111.8 / 111.9; 90 set: 97.0 / 92.6. The same on a no-slip wall, where the contact line stays
+# nearly pinned: 81.6 / 73.3 and 98.2 / 102.6. Not the issue's 5 degrees (bench/results/surface_tension.md,
+# Contact-line slip): a guard that the pass turns the drop the right way and that the wall slips, each bound
+# half-way between the slipping and the no-slip angle.
+sph_accuracy_test(sessile_drop_60 sessile_drop "angle_height_base<=78.7 angle_circle_fit<=70.8"
   --set numerics.spacing=1e-4 --set boundary.contact_angle=60)
-sph_accuracy_test(sessile_drop_120 sessile_drop "angle_height_base>=92 angle_circle_fit>=90"
+sph_accuracy_test(sessile_drop_120 sessile_drop "angle_height_base>=105 angle_circle_fit>=107.2"
   --set numerics.spacing=1e-4 --set boundary.contact_angle=120)
+# Steady Poiseuille flow between the Laplacian (Morris) viscosity's walls (cases/poiseuille_slip.toml,
+# L/20, physics.viscous_form = "laplacian", wall_velocity.hpp): no-slip, measured 0.14% L2 against the
+# parabola (12.6% when the wall particles too carried the mirror velocity, which put the wall dx/2 inside
+# the fluid): 1% fails that; with the slip length L/10, 2.5% against F/(2 nu) (y (L - y) + lambda L) (the
+# no-slip profile is 50% off it): 4%.
+sph_accuracy_test(poiseuille_laplacian poiseuille_slip "l2_steady<=0.01"
+  --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3]
+  --set physics.viscous_form=\"laplacian\" --set boundary.slip_length=0)
+sph_accuracy_test(poiseuille_slip_laplacian poiseuille_slip "l2_steady<=0.04"
+  --set numerics.spacing=5e-5 --set fluid.0.min=[0.0,2.5e-5] --set fluid.0.max=[0.5e-3,0.975e-3]
+  --set physics.viscous_form=\"laplacian\")
 # Taylor-Green vortex, L/25, with the transport-velocity formulation (and the Morris viscosity, Wendland
 # C2 at h/dx = 2, a 1% jittered start: the option row of bench/accuracy). Measured: max-speed decay
 # 4.1% off exp(-8 pi^2 t/Re) at t = 1, L1 velocity error 0.076 (t = 0.5) and 0.056 (t = 1). The same
