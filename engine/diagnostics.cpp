@@ -236,6 +236,11 @@ std::optional<HealthProblem> checkClustering(const ParticleStore<D>& s, const Se
   pb.failure = HealthFailure::Clustering;
   pb.indices = pair.close;
   for (Eigen::Index i : pb.indices) pb.ids.push_back(s.id[static_cast<std::size_t>(i)]);
+  for (const Eigen::Index k : {pair.i, pair.j}) {
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) v2 += s.v()[d][k] * s.v()[d][k];
+    pb.pairSpeed_ms = std::max(pb.pairSpeed_ms, std::sqrt(v2));
+  }
   pb.what = fmt::format("fluid particles id {} at {} and id {} at {} are {:.3g} dx apart, closer than {} dx "
                         "(particle clustering); {} fluid particle(s) have a fluid neighbour that close (ids {})",
                         s.id[static_cast<std::size_t>(pair.i)], where(s, pair.i), s.id[static_cast<std::size_t>(pair.j)],
@@ -346,16 +351,26 @@ namespace {
 std::string failureCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double maxSpeed_ms) {
   const double c0 = st.physics.soundSpeed_ms;
   switch (pb.failure) {
-    case HealthFailure::Clustering:
-      // Without shifting a compressed lattice clusters with no surface force at all: say so.
-      if (st.numerics.particleShifting > 0.0)
-        return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other: "
-                           "raise numerics.particle_shifting (now {}) or lower physics.surface_tension",
-                           st.physics.surfaceTension_Nm, st.numerics.particleShifting);
-      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other, or "
-                         "the flow compressed the lattice (it clusters without particle shifting even with no "
-                         "surface force): turn on particle shifting (numerics.particle_shifting) or lower "
-                         "physics.surface_tension", st.physics.surfaceTension_Nm);
+    case HealthFailure::Clustering: {
+      // Which stress rules where the pair is, at the particle scale: the flow's rho U^2 or the capillary
+      // sigma / dx. An impact clusters at its fast rim with no surface force at all
+      // (bench/results/surface_tension.md, Maximum spreading); a slow drop only under the surface force.
+      const double sigma = st.physics.surfaceTension_Nm;
+      const double speed = pb.pairSpeed_ms >= 0.0 ? pb.pairSpeed_ms : maxSpeed_ms;
+      const double weberDx = st.physics.density_kgm3 * speed * speed * st.numerics.spacing_m / sigma;
+      const std::string shifting = st.numerics.particleShifting > 0.0
+                                       ? fmt::format("raise numerics.particle_shifting (now {})", st.numerics.particleShifting)
+                                       : std::string("turn on particle shifting (numerics.particle_shifting)");
+      if (weberDx >= 1.0)
+        return fmt::format("the flow compressed the lattice (at the pair the particle-scale Weber number rho U^2 dx / "
+                           "sigma = {:.3g} >= 1: there the flow's inertia, not surface tension, rules; an impact "
+                           "clusters at its rim with physics.surface_tension = 0 too): refine numerics.spacing, use "
+                           "numerics.kernel = \"wendland_c2\" (the cubic spline pairs up first) or {}",
+                           weberDx, shifting);
+      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other (at the "
+                         "pair the particle-scale Weber number rho U^2 dx / sigma = {:.3g} < 1: there the capillary "
+                         "stress rules): {} or lower physics.surface_tension", sigma, weberDx, shifting);
+    }
     case HealthFailure::DensityDeviation:
     case HealthFailure::InsideWall:
       if (maxSpeed_ms > 0.1 * c0)

@@ -58,6 +58,7 @@ struct HealthProblem {
   std::string what;                    ///< plain-language: what is wrong and where
   std::vector<Eigen::Index> indices;   ///< every offending particle (store indices)
   std::vector<std::int64_t> ids;       ///< their ids
+  double pairSpeed_ms = -1.0;          ///< clustering: the faster speed of the closest pair (< 0: not measured)
 };
 
 /// The health monitor's check of the current state: non-finite values in any fluid field,
