@@ -15,6 +15,6 @@ target_link_libraries(sph_io PUBLIC sph_engine tomlplusplus::tomlplusplus fmt::f
                       PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 vtk_module_autoinit(TARGETS sph_io MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
-add_executable(sph cli/main.cpp cli/omp_waiting.cpp cli/run_case.cpp cli/stop_signal.cpp)
+add_executable(sph cli/main.cpp cli/mpi_launch.cpp cli/omp_waiting.cpp cli/run_case.cpp cli/stop_signal.cpp)
 target_link_libraries(sph PRIVATE sph_io CLI11::CLI11)
 set_target_properties(sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

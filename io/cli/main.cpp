@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "io/case_file.hpp"
+#include "io/cli/mpi_launch.hpp"
 #include "io/cli/omp_waiting.hpp"
 #include "io/cli/run_case.hpp"
 
@@ -58,6 +59,15 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   if (threads > 0) omp_set_num_threads(threads);
+  if (const auto launch = mpiLaunch(); launch && launch->ranks > 1 && (run->parsed() || resume->parsed())) {
+    if (launch->rank == 0)
+      std::fprintf(stderr,
+                   "error: sph was started as %d MPI ranks (%s = %d), but it does not yet split a case over "
+                   "ranks: each would run the whole case and write the same run folder. Run it as one process "
+                   "(e.g. sph run CASE --threads N); a distributed run is issue 20.\n",
+                   launch->ranks, launch->variable.c_str(), launch->ranks);
+    return kBadInput;
+  }
 
   if (maxSteps > 0) options.maxSteps = maxSteps;
   if (checkpointEvery > 0) options.checkpointEvery = checkpointEvery;

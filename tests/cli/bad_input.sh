@@ -38,6 +38,13 @@ expect negative_spacing 2 "numerics.spacing = -0.001 m: must be > 0" "$sph" run 
 expect fluid_in_wall 2 "fluid\[0\] overlaps a wall" "$sph" run "$drop" --set 'fluid.0.centre=[0.0,0.0095]' "${onto[@]}"
 expect no_particles 2 "no particles" "$sph" run "$drop" --set fluid.0.radius=5e-5 "${onto[@]}"
 expect dt_above_limit 2 "exceeds the stability limit" "$sph" run "$drop" --set time.dt=1e-4 "${onto[@]}"
+# Started as MPI ranks (the launcher's environment, as mpirun sets it): refused until a case is split over
+# ranks, so that N copies do not write the same folder; rank 0 alone says so. One rank is a plain run.
+expect mpi_ranks 2 "started as 2 MPI ranks (OMPI_COMM_WORLD_SIZE = 2)" env OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0 "$sph" run "$drop" "${onto[@]}"
+expect mpi_ranks_resume 2 "started as 4 MPI ranks (PMI_SIZE = 4)" env PMI_SIZE=4 PMI_RANK=0 "$sph" resume "$out/earlier"
+set +e; env OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1 "$sph" run "$drop" "${onto[@]}" > "$out/rank1.log" 2>&1; rc=$?; set -e
+[ $rc -eq 2 ] && [ ! -s "$out/rank1.log" ] || { cat "$out/rank1.log"; fail "mpi rank 1: exit $rc, expected 2 and no output"; }
+env OMPI_COMM_WORLD_SIZE=1 "$sph" info "$drop" > /dev/null 2>&1 || fail "one MPI rank: sph info failed"
 expect dt_above_capillary_limit 2 "time.dt = 5e-06 s: exceeds the stability limit 2.413e-06 s (capillary limit, dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma))" \
   "$sph" run "$src/cases/laplace_disc.toml" --set numerics.spacing=1e-4 --set physics.surface_tension=7 --set time.dt=5e-6 "${onto[@]}"
 expect lonely_polymer_form 2 'physics.polymer_form = "log_conformation": only applies with physics.polymer_viscosity > 0' \
