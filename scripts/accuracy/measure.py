@@ -829,6 +829,7 @@ CASES = {
     "laplace_sphere": laplace_disc,  # the same measure in 3D (2 sigma / R)
     "square_to_circle": square_to_circle,
     "oscillating_drop": oscillating_drop,
+    "oscillating_drop_3d": oscillating_drop,  # the same measure on the sphere (Lamb's 3D frequency and decay)
     "sessile_drop": sessile_drop,
     "drop_impact": drop_impact,
     "drop_impact_3d": drop_impact_3d,
