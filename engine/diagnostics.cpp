@@ -236,11 +236,6 @@ std::optional<HealthProblem> checkClustering(const ParticleStore<D>& s, const Se
   pb.failure = HealthFailure::Clustering;
   pb.indices = pair.close;
   for (Eigen::Index i : pb.indices) pb.ids.push_back(s.id[static_cast<std::size_t>(i)]);
-  for (const Eigen::Index k : {pair.i, pair.j}) {
-    double v2 = 0.0;
-    for (int d = 0; d < D; ++d) v2 += s.v()[d][k] * s.v()[d][k];
-    pb.pairSpeed_ms = std::max(pb.pairSpeed_ms, std::sqrt(v2));
-  }
   pb.what = fmt::format("fluid particles id {} at {} and id {} at {} are {:.3g} dx apart, closer than {} dx "
                         "(particle clustering); {} fluid particle(s) have a fluid neighbour that close (ids {})",
                         s.id[static_cast<std::size_t>(pair.i)], where(s, pair.i), s.id[static_cast<std::size_t>(pair.j)],
@@ -352,24 +347,23 @@ std::string failureCause(const HealthProblem& pb, const Settings& st, const Step
   const double c0 = st.physics.soundSpeed_ms;
   switch (pb.failure) {
     case HealthFailure::Clustering: {
-      // Which stress rules where the pair is, at the particle scale: the flow's rho U^2 or the capillary
-      // sigma / dx. An impact clusters at its fast rim with no surface force at all
-      // (bench/results/surface_tension.md, Maximum spreading); a slow drop only under the surface force.
+      // Which stress rules the flow at the particle scale: its rho U_max^2 or the capillary sigma / dx.
+      // An impact clusters with no surface force at all (bench/results/surface_tension.md, Maximum
+      // spreading); a slow drop only under the surface force.
       const double sigma = st.physics.surfaceTension_Nm;
-      const double speed = pb.pairSpeed_ms >= 0.0 ? pb.pairSpeed_ms : maxSpeed_ms;
-      const double weberDx = st.physics.density_kgm3 * speed * speed * st.numerics.spacing_m / sigma;
+      const double weberDx = particleScaleWeber(st, maxSpeed_ms);
       const std::string shifting = st.numerics.particleShifting > 0.0
                                        ? fmt::format("raise numerics.particle_shifting (now {})", st.numerics.particleShifting)
                                        : std::string("turn on particle shifting (numerics.particle_shifting)");
       if (weberDx >= 1.0)
-        return fmt::format("the flow compressed the lattice (at the pair the particle-scale Weber number rho U^2 dx / "
-                           "sigma = {:.3g} >= 1: there the flow's inertia, not surface tension, rules; an impact "
-                           "clusters at its rim with physics.surface_tension = 0 too): refine numerics.spacing, use "
+        return fmt::format("the flow compressed the lattice (the particle-scale Weber number rho U_max^2 dx / sigma = "
+                           "{:.3g} >= 1: the flow's inertia, not surface tension, rules; an impact clusters so with "
+                           "physics.surface_tension = 0 too): refine numerics.spacing, use "
                            "numerics.kernel = \"wendland_c2\" (the cubic spline pairs up first) or {}",
                            weberDx, shifting);
-      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other (at the "
-                         "pair the particle-scale Weber number rho U^2 dx / sigma = {:.3g} < 1: there the capillary "
-                         "stress rules): {} or lower physics.surface_tension", sigma, weberDx, shifting);
+      return fmt::format("surface tension (physics.surface_tension = {} N/m) pulled particles onto each other (the "
+                         "particle-scale Weber number rho U_max^2 dx / sigma = {:.3g} < 1: the capillary stress "
+                         "rules): {} or lower physics.surface_tension", sigma, weberDx, shifting);
     }
     case HealthFailure::DensityDeviation:
     case HealthFailure::InsideWall:
@@ -402,6 +396,11 @@ std::string failureCause(const HealthProblem& pb, const Settings& st, const Step
 }
 
 }  // namespace
+
+double particleScaleWeber(const Settings& settings, double maxSpeed_ms) {
+  return settings.physics.density_kgm3 * maxSpeed_ms * maxSpeed_ms * settings.numerics.spacing_m /
+         settings.physics.surfaceTension_Nm;
+}
 
 std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepLimits& lim, double dt_s,
                         double maxSpeed_ms) {

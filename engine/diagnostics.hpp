@@ -58,7 +58,6 @@ struct HealthProblem {
   std::string what;                    ///< plain-language: what is wrong and where
   std::vector<Eigen::Index> indices;   ///< every offending particle (store indices)
   std::vector<std::int64_t> ids;       ///< their ids
-  double pairSpeed_ms = -1.0;          ///< clustering: the faster speed of the closest pair (< 0: not measured)
 };
 
 /// The health monitor's check of the current state: non-finite values in any fluid field,
@@ -76,6 +75,12 @@ std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settin
 /// Fluid-fluid pairs closer than this (in initial spacings) fail a run with surface tension: the
 /// issue 19 bound, far below any spacing a sound arrangement keeps and above a collapsed pair's.
 inline constexpr double kClusteringPairDistance_dx = 0.3;
+
+/// Which stress rules the flow at the particle scale: rho0 U_max^2 dx / sigma, U_max its largest
+/// fluid speed. >= 1: the flow's inertia, which clusters an impact (at its rim, and where it is
+/// squeezed at a stagnation point) with sigma = 0 too; < 1: the capillary stress (a drop that
+/// oscillates or settles). The flow's speed, not the pair's: a stagnation point is slow.
+double particleScaleWeber(const Settings& settings, double maxSpeed_ms);
 
 /// The surface-tension part of the health monitor (run only with physics.surface_tension > 0):
 /// the closest fluid-fluid pair below kClusteringPairDistance_dx x dx, the failure a surface force

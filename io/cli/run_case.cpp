@@ -14,6 +14,7 @@
 #include "engine/diagnostics.hpp"
 #include "engine/laws/log_conformation.hpp"
 #include "engine/laws/oldroyd_b.hpp"
+#include "engine/reduction.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
@@ -214,7 +215,21 @@ class RunLoop {
   bool healthy() {
     // The step the state allows (not the last step of a run, cut short to land on time.end).
     auto pb = checkHealth(sim_.store(), st_, sim_.nextStep(), pr_.firstStep_s);
-    if (!pb && st_.physics.surfaceTension_Nm > 0.0) pb = checkClustering(sim_.store(), st_, sim_.cells());
+    if (!pb && st_.physics.surfaceTension_Nm > 0.0) {
+      pb = checkClustering(sim_.store(), st_, sim_.cells());
+      // Where the flow's inertia rules at the particle scale, the same flow clusters with sigma = 0,
+      // which the monitor does not stop: say so once, and go on (the timeseries follows the pairs).
+      const double vmax = pb ? maxFluidSpeed(sim_.store()) : 0.0;
+      if (pb && particleScaleWeber(st_, vmax) >= 1.0) {
+        if (!warnedInertialClustering_)
+          std::fprintf(stderr, "\nwarning: step %ld, t = %.6g s: %s; not stopped: %s (later such pairs are not "
+                       "reported; the timeseries' min_pair_distance_over_dx follows them)\n",
+                       sim_.steps(), sim_.time(), pb->what.c_str(),
+                       likelyCause(*pb, st_, sim_.limits(), sim_.nextStep(), vmax).c_str());
+        warnedInertialClustering_ = true;
+        pb.reset();
+      }
+    }
     if (pb) {
       reportFailure(*pb);
       return false;
@@ -228,16 +243,14 @@ class RunLoop {
     const ParticleStore<D>& s = sim_.store();
     lastGood_.assign(s);
     lastGoodLimits_ = stepLimits(s, st_);
-    lastGoodVmax_ms_ = 0.0;
-    for (Eigen::Index i = 0; i < s.nFluid; ++i) {
-      double v2 = 0.0;
-      for (int d = 0; d < D; ++d) v2 += s.v()[d][i] * s.v()[d][i];
-      lastGoodVmax_ms_ = std::max(lastGoodVmax_ms_, std::sqrt(v2));
-    }
+    lastGoodVmax_ms_ = maxFluidSpeed(s);
     lastGoodTime_s_ = sim_.time();
     lastGoodStep_ = sim_.steps();
   }
   void reportFailure(const HealthProblem& pb);
+  static double maxFluidSpeed(const ParticleStore<D>& s) {
+    return std::sqrt(reduceOver(s.fluid(), LargestNorm2<D>{s.v()}).value);
+  }
   double eps() const { return 1e-9 * st_.time.end_s; }
   void progressLine(double start, double& lastReport, bool tty) const;
   void printSummary(int exitCode, double wall) const;
@@ -252,6 +265,7 @@ class RunLoop {
   FrameCopy<D> lastGood_;  ///< the frame of the state at the last passed health check
   StepLimits lastGoodLimits_;
   double lastGoodVmax_ms_ = 0.0;  ///< its largest fluid speed
+  bool warnedInertialClustering_ = false;  ///< a clustering pair where inertia rules has been reported
   double lastGoodTime_s_;
   long lastGoodStep_;
   /// Particles advanced, summed over this session's steps: all of them, and the fluid alone (the

@@ -5,8 +5,11 @@
 #  a. density deviation above health.max_density_deviation (set to 0.5%, the impact exceeds it);
 #  b. a drop thrown sideways out of the domain box;
 #  c. a fixed dt 4 x above the CFL limit (allowed by time.allow_unstable): the cause names the limit;
-#  d. surface tension on (We = 10, Re = 100): particles clustered at the impact below 0.3 dx; the
-#     reason names the pair, the cause surface tension.
+#  d. surface tension on (We = 1, Re = 100; rho U_max^2 dx / sigma < 1: the capillary stress rules at
+#     the particle scale): particles clustered below 0.3 dx; the reason names the pair, the cause
+#     surface tension;
+#  e. the same at We = 1000 (the flow's inertia rules): the impact clusters as it does with no surface
+#     tension, which the monitor does not stop either: a warning that names the flow, and the run ends.
 # The triggers one by one (NaN/Inf in each field, inside a wall, dt collapse) are in
 # tests/unit/test_health.cpp.
 set -euo pipefail
@@ -52,6 +55,11 @@ sed -e 's/velocity = \[0.0, -1.0\]/velocity = [5.0, 0.0]/' -e 's/max = \[0.05, 0
 expect_failure "$out/b" "outside the domain box" "enlarge the domain box" "$out/sideways.toml"
 expect_failure "$out/c" "fluid particle(s)" "above the cfl limit" \
   "$src/cases/drop_impact.toml" --set time.dt=7e-5 --set time.allow_unstable=true
-expect_failure "$out/d" "dx apart, closer than 0.3 dx (particle clustering)" "surface tension (physics.surface_tension = 2 N/m)" \
-  "$src/cases/drop_impact.toml" --set physics.viscosity=0.2 --set physics.surface_tension=2
+expect_failure "$out/d" "dx apart, closer than 0.3 dx (particle clustering)" "surface tension (physics.surface_tension = 20 N/m)" \
+  "$src/cases/drop_impact.toml" --set physics.viscosity=0.2 --set physics.surface_tension=20
+"$sph" run "$src/cases/drop_impact.toml" --set physics.viscosity=0.2 --set physics.surface_tension=0.02 "${common[@]}" \
+  --out "$out/e" > "$out/e.log" 2>&1 || { cat "$out/e.log"; fail "e: exit $?, expected 0"; }
+grep -q "^warning: step [0-9]*, .*(particle clustering).*; not stopped: the flow compressed the lattice" "$out/e.log" ||
+  { cat "$out/e.log"; fail "e: no warning naming the flow"; }
+[ "$(grep -c '(particle clustering)' "$out/e.log")" -eq 1 ] || fail "e: the warning is not given once"
 echo "health: OK"

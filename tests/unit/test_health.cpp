@@ -160,16 +160,13 @@ TEST(Health, ClusteringBelowThreeTenthsOfTheSpacingNamesThePairAndSurfaceTension
   EXPECT_NE(pb->what.find(fmt::format("id {} at (", d.s.id[static_cast<std::size_t>(d.a)])), std::string::npos)
       << pb->what;
   EXPECT_NE(pb->what.find("are 0.29 dx apart, closer than 0.3 dx"), std::string::npos) << pb->what;
-  // The pair falls with the drop, at 1 m/s: 1000 1^2 1e-3 / 0.07 = 14.3, the flow's inertia rules,
-  // as at an impact's rim.
-  EXPECT_DOUBLE_EQ(pb->pairSpeed_ms, 1.0);
+  // The flow at 1 m/s: 1000 1^2 1e-3 / 0.07 = 14.3, its inertia rules at the particle scale, as at an impact.
+  EXPECT_DOUBLE_EQ(particleScaleWeber(d.st, 1.0), 1000.0 * 1e-3 / 0.07);
   const std::string inertia = likelyCause(*pb, d.st, d.sim.limits(), 1e-5, 1.0);
-  EXPECT_NE(inertia.find("the flow compressed the lattice (at the pair the particle-scale Weber number rho U^2 dx / sigma = 14.3 >= 1"),
+  EXPECT_NE(inertia.find("the flow compressed the lattice (the particle-scale Weber number rho U_max^2 dx / sigma = 14.3 >= 1"),
             std::string::npos) << inertia;
-  // The pair at 0.01 m/s (0.00143): the capillary stress rules.
-  HealthProblem slow = *pb;
-  slow.pairSpeed_ms = 0.01;
-  const std::string capillary = likelyCause(slow, d.st, d.sim.limits(), 1e-5, 1.0);
+  // At 0.01 m/s (0.00143): the capillary stress rules.
+  const std::string capillary = likelyCause(*pb, d.st, d.sim.limits(), 1e-5, 0.01);
   EXPECT_NE(capillary.find("surface tension (physics.surface_tension = 0.07 N/m) pulled particles onto each other"),
             std::string::npos) << capillary;
   EXPECT_NE(capillary.find("sigma = 0.00143 < 1"), std::string::npos) << capillary;
