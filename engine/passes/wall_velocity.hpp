@@ -10,8 +10,7 @@
 ///   v~_b = sum_f v_f W_bf / sum_f W_bf  (fluid neighbours f),   v_b = 2 U - v~_b.
 /// (Extending about U on the wall particles too, v_w = 2 U - v~_w, puts them at the image of their
 /// neighbours' mean height, about one spacing below the surface: the no-slip wall then acts from
-/// dx/2 inside the fluid, and steady Poiseuille flow at L/40 comes out 6.7% slow in L2, against
-/// 0.26% this way; bench/results/surface_tension.md, "Contact-line slip".)
+/// dx/2 inside the fluid; bench/results/surface_tension.md, "Contact-line slip".)
 /// The slip: with a straight profile u(y) = u_s + G y above the wall (y the height above its
 /// surface), a wall particle's v~_w sits at its neighbours' Shepard-weighted height delta_w, so
 /// G = (v~_w - v_wall - u_s) / delta_w and the Navier condition u_s = lambda P G gives

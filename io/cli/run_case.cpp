@@ -219,13 +219,14 @@ class RunLoop {
       pb = checkClustering(sim_.store(), st_, sim_.cells());
       // Where the flow's inertia rules at the particle scale, the same flow clusters with sigma = 0,
       // which the monitor does not stop: say so once, and go on (the timeseries follows the pairs).
-      const double vmax = pb ? maxFluidSpeed(sim_.store()) : 0.0;
-      if (pb && particleScaleWeber(st_, vmax) >= 1.0) {
+      // Judged by the speed the failure report's likely cause is (the last good state's), so the
+      // two agree.
+      if (pb && particleScaleWeber(st_, lastGoodVmax_ms_) >= 1.0) {
         if (!warnedInertialClustering_)
           std::fprintf(stderr, "\nwarning: step %ld, t = %.6g s: %s; not stopped: %s (later such pairs are not "
                        "reported; the timeseries' min_pair_distance_over_dx follows them)\n",
                        sim_.steps(), sim_.time(), pb->what.c_str(),
-                       likelyCause(*pb, st_, sim_.limits(), sim_.nextStep(), vmax).c_str());
+                       likelyCause(*pb, st_, sim_.limits(), sim_.nextStep(), lastGoodVmax_ms_).c_str());
         warnedInertialClustering_ = true;
         pb.reset();
       }
