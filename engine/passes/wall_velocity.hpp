@@ -79,8 +79,6 @@ class WallVelocity {
     }
   }
 
-  double slipLength() const { return lambda_; }
-
  private:
   /// u_s of wall particle b: zero with no fluid above it.
   template <class Kernel>
