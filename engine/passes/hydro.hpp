@@ -46,7 +46,8 @@ struct HydroPairTerms {
   std::array<double, D> force{};  ///< F_ij (momentum)
   double continuity = 0.0;        ///< m_j v_ij . x_ij gradFactor
   double diffusion = 0.0;         ///< the density diffusion term
-  std::array<double, D> work{};   ///< v_ij^d F_ij^d, added one axis after the other (energy)
+  double work = 0.0;              ///< share v_ij . F_ij (energy), one term a pair: the running sum then
+                                  ///< takes one add a pair, not D dependent ones
 };
 
 template <int D, class Terms, class Kernel, class Viscosity, class Laplacian, class Diffusion,
@@ -72,7 +73,9 @@ inline HydroPairTerms<D> hydroPairTerms(const ParticleStore<D>& s, const PairSid
       // A fluid pair's dissipated work is split between its two particles (the -1/2 below); a
       // wall particle keeps no energy, so a fluid-wall pair's goes to the fluid particle whole.
       const double share = s.fluid().contains(j) ? 1.0 : 2.0;
-      for (int d = 0; d < D; ++d) t.work[d] = share * v_ij[d] * t.force[d];
+      double vF = 0.0;
+      for (int d = 0; d < D; ++d) vF += v_ij[d] * t.force[d];
+      t.work = share * vF;
     }
   } else {
     double vx = 0.0;
@@ -99,8 +102,7 @@ struct HydroSums {
     if constexpr (Terms::momentum)
       for (int d = 0; d < D; ++d) acc[d] += t.force[d];
     if constexpr (Terms::continuity) drho += t.continuity;
-    if constexpr (Terms::energy)
-      for (int d = 0; d < D; ++d) work += t.work[d];
+    if constexpr (Terms::energy) work += t.work;
     if constexpr (Terms::continuity && Diffusion::enabled) drho += t.diffusion;
   }
 };
