@@ -40,6 +40,16 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest 1.12 REQUIRED)
 find_package(benchmark 1.7 REQUIRED)
+# MPI (issue 20; Debian's libopenmpi-dev): on by default where it is found. The communicator
+# (engine/communicator.cpp) is the one source that uses it; SPH_MPI=OFF builds without MPI, and
+# the communicator is then the single process.
+if(NOT DEFINED SPH_MPI OR SPH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+option(SPH_MPI "Build with MPI (the communicator and the mpi tests)" ${MPI_CXX_FOUND})
+if(SPH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SPH_MPI=ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 # -ffp-contract=off: the same arithmetic in every instantiation. Otherwise GCC fuses
 # multiply-adds differently in a pass with and without a term, and "term off" no longer equals

@@ -6,9 +6,10 @@ cd "$(dirname "$0")/.."
 
 # python3-scipy: scripts/accuracy (the gravity current's lubrication PDE, neighbour sums).
 # paraview, xvfb, xauth: the figures and their tests (scripts/figures, tests/paraview/).
+# libopenmpi-dev, openmpi-bin: the communicator and its mpirun tests (docs/mpi.md).
 packages=(g++ make cmake libeigen3-dev libvtk9-dev libgtest-dev libbenchmark-dev
           libtomlplusplus-dev libcli11-dev libfmt-dev python3-vtk9 python3-matplotlib python3-scipy
-          paraview xvfb xauth)
+          paraview xvfb xauth libopenmpi-dev openmpi-bin)
 # --fuzz: also clang and libFuzzer for bench/fuzz_case_parser.sh (not needed by the tests).
 fuzz=0
 [ "${1:-}" = "--fuzz" ] && { fuzz=1; packages+=(clang-14 libclang-rt-14-dev); }

@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <optional>
 
+#include "engine/communicator.hpp"
 #include "io/case_file.hpp"
 #include "io/cli/mpi_launch.hpp"
 #include "io/cli/omp_waiting.hpp"
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   if (threads > 0) omp_set_num_threads(threads);
-  if (const auto launch = mpiLaunch(); launch && launch->ranks > 1 && (run->parsed() || resume->parsed())) {
+  const auto launch = mpiLaunch();
+  if (launch && launch->ranks > 1 && (run->parsed() || resume->parsed())) {
     if (launch->rank == 0)
       std::fprintf(stderr,
                    "error: sph was started as %d MPI ranks (%s = %d), but it does not yet split a case over "
@@ -67,6 +70,17 @@ int main(int argc, char** argv) {
                    "(e.g. sph run CASE --threads N); a distributed run is issue 20.\n",
                    launch->ranks, launch->variable.c_str(), launch->ranks);
     return kBadInput;
+  }
+  // MPI starts only when a launcher started this process and a case is to run (the one rank
+  // the guard above lets through); a plain `sph`, and `sph info`, never initialise MPI.
+  std::optional<sph::MpiSession> mpi;
+  if (launch && (run->parsed() || resume->parsed())) {
+    try {
+      mpi.emplace(argc, argv);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kInternalError;
+    }
   }
 
   if (maxSteps > 0) options.maxSteps = maxSteps;
