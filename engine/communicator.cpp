@@ -4,6 +4,7 @@
 #include <climits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #ifdef SPH_WITH_MPI
 #include <mpi.h>
@@ -31,14 +32,28 @@ void check(int code, const char* what) {
   }
 }
 
-template <class T>
-T allReduce(T value, MPI_Datatype type, MPI_Op op, int handle) {
-  T result{};
-  check(MPI_Allreduce(&value, &result, 1, type, op, MPI_Comm_f2c(handle)), "MPI_Allreduce");
-  return result;
-}
-
 #endif
+
+enum class Reduction { Max, Min, Sum, Or };
+
+// One value reduced over the ranks of a distributed communicator (the exact, order-independent
+// reductions: integer sums, maxima, minima, or); the single process's own value otherwise.
+template <class T>
+T allReduce(bool distributed, [[maybe_unused]] int handle, T value, [[maybe_unused]] Reduction reduction) {
+#ifdef SPH_WITH_MPI
+  if (distributed) {
+    const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : std::is_same_v<T, int> ? MPI_INT : MPI_INT64_T;
+    const MPI_Op op = reduction == Reduction::Max ? MPI_MAX
+                      : reduction == Reduction::Min ? MPI_MIN
+                      : reduction == Reduction::Sum ? MPI_SUM
+                                                    : MPI_LOR;
+    T result{};
+    check(MPI_Allreduce(&value, &result, 1, type, op, MPI_Comm_f2c(handle)), "MPI_Allreduce");
+    return result;
+  }
+#endif
+  return value;
+}
 
 }  // namespace
 
@@ -84,36 +99,10 @@ Communicator Communicator::world() {
   return Communicator{};
 }
 
-// Each collective below: the single process returns its own value; a distributed communicator
-// (which exists only in an MPI build) goes through MPI.
-
-double Communicator::max(double value) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(value, MPI_DOUBLE, MPI_MAX, handle_);
-#endif
-  return value;
-}
-
-double Communicator::min(double value) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(value, MPI_DOUBLE, MPI_MIN, handle_);
-#endif
-  return value;
-}
-
-std::int64_t Communicator::max(std::int64_t value) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(value, MPI_INT64_T, MPI_MAX, handle_);
-#endif
-  return value;
-}
-
-std::int64_t Communicator::min(std::int64_t value) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(value, MPI_INT64_T, MPI_MIN, handle_);
-#endif
-  return value;
-}
+double Communicator::max(double value) const { return allReduce(distributed_, handle_, value, Reduction::Max); }
+double Communicator::min(double value) const { return allReduce(distributed_, handle_, value, Reduction::Min); }
+std::int64_t Communicator::max(std::int64_t value) const { return allReduce(distributed_, handle_, value, Reduction::Max); }
+std::int64_t Communicator::min(std::int64_t value) const { return allReduce(distributed_, handle_, value, Reduction::Min); }
 
 double Communicator::sum(double value) const {
 #ifdef SPH_WITH_MPI
@@ -130,19 +119,9 @@ double Communicator::sum(double value) const {
   return value;
 }
 
-std::int64_t Communicator::sum(std::int64_t value) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(value, MPI_INT64_T, MPI_SUM, handle_);
-#endif
-  return value;
-}
+std::int64_t Communicator::sum(std::int64_t value) const { return allReduce(distributed_, handle_, value, Reduction::Sum); }
 
-bool Communicator::anyOf(bool flag) const {
-#ifdef SPH_WITH_MPI
-  if (distributed_) return allReduce(flag ? 1 : 0, MPI_INT, MPI_LOR, handle_) != 0;
-#endif
-  return flag;
-}
+bool Communicator::anyOf(bool flag) const { return allReduce(distributed_, handle_, flag ? 1 : 0, Reduction::Or) != 0; }
 
 std::string Communicator::broadcastFromRoot(const std::string& text) const {
 #ifdef SPH_WITH_MPI
