@@ -12,9 +12,9 @@ add_library(sph_engine STATIC
 target_include_directories(sph_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_engine PUBLIC sph_kernels Eigen3::Eigen OpenMP::OpenMP_CXX sph_domain PRIVATE fmt::fmt)
 
-# The communicator (issue 20), in a library of its own so that MPI's
+# The communicator and the cell decomposition (issue 20), a library of their own so that MPI's
 # compile flags reach communicator.cpp, the one file that includes mpi.h, and nothing else.
-add_library(sph_domain STATIC communicator.cpp)
+add_library(sph_domain STATIC communicator.cpp decomposition.cpp)
 target_include_directories(sph_domain PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_domain PUBLIC sph_kernels Eigen3::Eigen)
 if(SPH_MPI)

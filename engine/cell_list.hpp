@@ -53,6 +53,8 @@ class CellList {
 
   double cutoff() const { return cutoff_; }
   bool anyPeriodic() const { return anyPeriodic_; }
+  /// Which axes wrap (their interior cells 1 .. n-2 tile the period).
+  const Periodic& periodic() const { return periodic_; }
   /// x_i - x_j along axis d exactly as the visitor computes it: the minimum image on a periodic
   /// axis (NeighbourList recomputes x_ij with it).
   double separation(int d, double xi, double xj) const {
