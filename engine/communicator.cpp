@@ -39,7 +39,7 @@ enum class Reduction { Max, Min, Sum, Or };
 // One value reduced over the ranks of a distributed communicator (the exact, order-independent
 // reductions: integer sums, maxima, minima, or); the single process's own value otherwise.
 template <class T>
-T allReduce(bool distributed, [[maybe_unused]] int handle, T value, [[maybe_unused]] Reduction reduction) {
+T allReduce([[maybe_unused]] bool distributed, [[maybe_unused]] int handle, T value, [[maybe_unused]] Reduction reduction) {
 #ifdef SPH_WITH_MPI
   if (distributed) {
     const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : std::is_same_v<T, int> ? MPI_INT : MPI_INT64_T;
