@@ -78,10 +78,10 @@ struct LargestPressure {
 template <int D>
 FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
   FluidStats st;
-  st.fluidParticles = s.nFluid;
+  st.fluidParticles = s.nOwned();
   const double dx = settings.numerics.spacing_m;
-  if (s.nFluid == 0) return st;
-  const FluidSums<D> sums = reduceOver(s.fluid(), FluidSums<D>{&s, &settings, s.isActive(Field::Energy)});
+  if (s.nOwned() == 0) return st;
+  const FluidSums<D> sums = reduceOver(s.owned(), FluidSums<D>{&s, &settings, s.isActive(Field::Energy)});
   st.maxPressure_Pa = sums.maxPressure_Pa;
   st.minDensity = sums.minDensity;
   st.maxDensity = sums.maxDensity;
@@ -161,7 +161,7 @@ template <int D>
 std::vector<Eigen::Index> particlesInsideWalls(const ParticleStore<D>& s, const Settings& settings) {
   std::vector<Eigen::Index> out;
   if (settings.walls.empty()) return out;
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) {
+  for (Eigen::Index i = 0; i < s.nOwned(); ++i) {
     Vec3 p{};
     for (int d = 0; d < D; ++d) p[d] = s.x()[d][i];
     for (const WallSpec& w : settings.walls)
@@ -192,7 +192,7 @@ struct ClosestPair {
 
 template <int D>
 double minPairDistance(const ParticleStore<D>& s, const CellList<D>& cells) {
-  return reduceOver(s.fluid(), ClosestPair<D>{&s, &cells}).r;
+  return reduceOver(s.owned(), ClosestPair<D>{&s, &cells}).r;
 }
 
 namespace {
@@ -230,7 +230,7 @@ std::optional<HealthProblem> checkClustering(const ParticleStore<D>& s, const Se
                                              const CellList<D>& cells) {
   const double dx = settings.numerics.spacing_m;
   const ClosestFluidPair<D> pair =
-      reduceOver(s.fluid(), ClosestFluidPair<D>{&s, &cells, kClusteringPairDistance_dx * dx});
+      reduceOver(s.owned(), ClosestFluidPair<D>{&s, &cells, kClusteringPairDistance_dx * dx});
   if (pair.close.empty()) return std::nullopt;
   HealthProblem pb;
   pb.failure = HealthFailure::Clustering;
@@ -248,7 +248,7 @@ template <int D>
 std::optional<HealthProblem> checkHealth(const ParticleStore<D>& s, const Settings& settings, double dt_s,
                                          double firstStep_s) {
   HealthProblem pb;
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned();
   auto report = [&](HealthFailure f, std::vector<Eigen::Index> indices, std::string what) {
     pb.failure = f;
     pb.indices = std::move(indices);

@@ -203,7 +203,7 @@ void NeighbourList<D>::buildWithSkin(const ParticleStore<D>& store, const CellLi
 template <int D>
 void NeighbourList<D>::build(const ParticleStore<D>& store, const CellList<D>& cells, bool sortByIndex) {
   cells_ = &cells;
-  const Index n = store.nFluid;
+  const Index n = store.nOwned();  // rows: the particles the sweeps update
   first_.resize(static_cast<std::size_t>(n));
   count_.resize(static_cast<std::size_t>(n));
   const int threads = omp_get_max_threads();

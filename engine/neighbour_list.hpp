@@ -57,7 +57,7 @@ class NeighbourList {
  public:
   using Index = Eigen::Index;
 
-  /// Collect the neighbours of fluid particles [0, store.nFluid) from `cells` (built for `store`),
+  /// Collect the neighbours of the owned fluid particles [0, store.nOwned()) from `cells` (built for `store`),
   /// in the visitor's order. OpenMP: each thread fills its own blocks for a range of particles.
   /// `cells` must outlive the list's use (x_ij on periodic axes is taken from it).
   void build(const ParticleStore<D>& store, const CellList<D>& cells);
@@ -287,7 +287,7 @@ inline bool NeighbourList<D>::nextBlock(const ParticleStore<D>& s, Index i, Curs
   return true;
 }
 
-/// The fluid particles [begin, end) thread t of nt sweeps over `neighbours`: balanced by pair
+/// The owned fluid particles [begin, end) thread t of nt sweeps over `neighbours`: balanced by pair
 /// count over a NeighbourList, equal shares over the CellList (which does not count pairs).
 template <int D>
 std::pair<Eigen::Index, Eigen::Index> sweepRange(const NeighbourList<D>& neighbours, const ParticleStore<D>&,
@@ -296,7 +296,7 @@ std::pair<Eigen::Index, Eigen::Index> sweepRange(const NeighbourList<D>& neighbo
 }
 template <int D>
 std::pair<Eigen::Index, Eigen::Index> sweepRange(const CellList<D>&, const ParticleStore<D>& s, int t, int nt) {
-  return {s.nFluid * t / nt, s.nFluid * (t + 1) / nt};
+  return {s.nOwned() * t / nt, s.nOwned() * (t + 1) / nt};
 }
 
 extern template class NeighbourList<2>;

@@ -87,7 +87,7 @@ void ParticleStore<D>::removeFluid(std::vector<Eigen::Index> indices) {
   std::vector<char> removed(static_cast<std::size_t>(size()), 0);
   Eigen::Index count = 0;
   for (Eigen::Index i : indices) {
-    assert(i >= 0 && i < nFluid);
+    assert(i >= 0 && i < nOwned());
     if (!removed[static_cast<std::size_t>(i)]) { removed[static_cast<std::size_t>(i)] = 1; ++count; }
   }
   const Eigen::Index newSize = size() - count;
@@ -102,15 +102,36 @@ void ParticleStore<D>::removeFluid(std::vector<Eigen::Index> indices) {
 
 template <int D>
 void ParticleStore<D>::permuteFluid(const std::vector<Eigen::Index>& order) {
-  assert(static_cast<Eigen::Index>(order.size()) == nFluid);
-  Array tmp(nFluid);
+  const Eigen::Index n = nOwned();
+  assert(static_cast<Eigen::Index>(order.size()) == n);
+  Array tmp(n);
   forEachArray([&](Array& a) {
-    for (Eigen::Index k = 0; k < nFluid; ++k) tmp[k] = a[order[static_cast<std::size_t>(k)]];
-    a.head(nFluid) = tmp;
+    for (Eigen::Index k = 0; k < n; ++k) tmp[k] = a[order[static_cast<std::size_t>(k)]];
+    a.head(n) = tmp;
   });
-  std::vector<std::int64_t> idTmp(static_cast<std::size_t>(nFluid));
-  for (Eigen::Index k = 0; k < nFluid; ++k) idTmp[static_cast<std::size_t>(k)] = id[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
+  std::vector<std::int64_t> idTmp(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) idTmp[static_cast<std::size_t>(k)] = id[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
   std::copy(idTmp.begin(), idTmp.end(), id.begin());
+}
+
+template <int D>
+void ParticleStore<D>::resizeHalo(Eigen::Index count) {
+  assert(count >= 0);
+  if (count == nHalo) return;
+  const Eigen::Index owned = nOwned(), boundary = nWall + nDummy, newSize = owned + count + boundary;
+  forEachArray([&](Array& a) {
+    Array next = Array::Zero(newSize);
+    next.head(owned) = a.head(owned);
+    next.tail(boundary) = a.tail(boundary);
+    a = std::move(next);
+  });
+  const auto at = [](Eigen::Index i) { return static_cast<std::size_t>(i); };
+  kind.erase(kind.begin() + static_cast<std::ptrdiff_t>(owned), kind.begin() + static_cast<std::ptrdiff_t>(nFluid));
+  kind.insert(kind.begin() + static_cast<std::ptrdiff_t>(owned), at(count), Kind::Fluid);
+  id.erase(id.begin() + static_cast<std::ptrdiff_t>(owned), id.begin() + static_cast<std::ptrdiff_t>(nFluid));
+  id.insert(id.begin() + static_cast<std::ptrdiff_t>(owned), at(count), std::int64_t{-1});
+  nFluid = owned + count;  // nearestWall is relative to wallBegin(), so it stays valid
+  nHalo = count;
 }
 
 template <int D>

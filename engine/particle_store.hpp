@@ -135,15 +135,26 @@ struct ParticleStore {
   std::vector<std::int32_t> nearestWall;
 
   Eigen::Index nFluid = 0, nWall = 0, nDummy = 0;
+  /// Halo fluid particles: the last nHalo of the fluid range, copies of another domain's particles
+  /// within reach of this one's (a distributed run, issue 20). They are fluid neighbours like any
+  /// other, but no neighbour pass updates them and no reduction counts them: owned() excludes
+  /// them. (A pass that derives a field from the particle's own fields alone, the EOS, runs over
+  /// fluid(): the halo then needs no exchange of that field.) 0 in a single process.
+  Eigen::Index nHalo = 0;
 
   Eigen::Index size() const { return nFluid + nWall + nDummy; }
   Eigen::Index fluidEnd() const { return nFluid; }
   Eigen::Index wallBegin() const { return nFluid; }
   Eigen::Index wallEnd() const { return nFluid + nWall; }
   Eigen::Index dummyBegin() const { return nFluid + nWall; }
-  /// The particles of each kind. Fluid neighbours are those in fluid(); a pass updates the
-  /// particles of its own range.
+  /// The particles of each kind. Fluid neighbours are those in fluid() (owned and halo); a pass
+  /// updates the particles of its own range, owned() for the fluid.
   ParticleRange fluid() const { return {0, nFluid}; }
+  /// The fluid particles this process advances: fluid() without the halo at its end. Every fluid
+  /// pass, the integrator and every reduction take this range, so that halo particles come in
+  /// without touching them.
+  ParticleRange owned() const { return {0, nFluid - nHalo}; }
+  Eigen::Index nOwned() const { return nFluid - nHalo; }
   ParticleRange walls() const { return {nFluid, nFluid + nWall}; }
   ParticleRange dummies() const { return {nFluid + nWall, nFluid + nWall + nDummy}; }
   /// Walls and dummies together: the boundary particles.
@@ -161,10 +172,15 @@ struct ParticleStore {
   Eigen::Index append(Kind k, const std::array<double, D>& pos, const std::array<double, D>& vel,
                       double mass_kg, double rho_kgm3, std::int64_t particleId);
 
-  /// Remove fluid particles at the given (any order) indices, keeping the order of the rest.
+  /// Make room for `count` halo particles at the end of the fluid range (zero-filled, id -1),
+  /// dropping the previous halo; owned, wall and dummy particles keep their values and order.
+  /// The halo exchange then fills the fields its passes read.
+  void resizeHalo(Eigen::Index count);
+
+  /// Remove owned fluid particles at the given (any order) indices, keeping the order of the rest.
   void removeFluid(std::vector<Eigen::Index> indices);
 
-  /// Reorder the fluid range by `order` (new position k holds old particle order[k]).
+  /// Reorder the owned fluid particles by `order` (new position k holds old particle order[k]).
   void permuteFluid(const std::vector<Eigen::Index>& order);
 
   /// Names of the allocated fields: the table's (fields.hpp) in its order, then kind, id and, with

@@ -309,14 +309,14 @@ void Simulation<D>::rebuildCells() {
   // the previous build, which is still nearly right after a few steps.
   if (steps_ > 0 && steps_ % kReorderInterval == 0) {
     std::vector<Eigen::Index> order;
-    order.reserve(static_cast<std::size_t>(store_.nFluid));
-    const ParticleRange fluid = store_.fluid();
+    order.reserve(static_cast<std::size_t>(store_.nOwned()));
+    const ParticleRange owned = store_.owned();
     // In the order of cells_ with a skin too, not of the list's wider cells: the permutation,
     // and with it the pairs' j order, then depends neither on the skin nor on when the list was
     // last built (a resumed run permutes as the uninterrupted one).
     for (std::int32_t j : cells_->sorted())
-      if (fluid.contains(j)) order.push_back(j);
-    if (static_cast<Eigen::Index>(order.size()) == store_.nFluid) {
+      if (owned.contains(j)) order.push_back(j);
+    if (static_cast<Eigen::Index>(order.size()) == store_.nOwned()) {
       store_.permuteFluid(order);
       listStale_ = true;
     }
@@ -336,7 +336,7 @@ void Simulation<D>::updateNeighbours() {
     for (int d = 0; d < D; ++d)
       if (settings_.domain.periodic[d]) period[d] = settings_.domain.max[d] - settings_.domain.min[d];
     const double moved2 =
-        reduceOver(store_.fluid(), LargestDisplacement2<D>{store_.x(), listPositions_, period}).value;
+        reduceOver(store_.owned(), LargestDisplacement2<D>{store_.x(), listPositions_, period}).value;
     const double halfSkin_m = 0.5 * settings_.numerics.neighbourSkin_dx * settings_.numerics.spacing_m;
     if (moved2 <= halfSkin_m * halfSkin_m) return;
   }
@@ -347,7 +347,7 @@ template <int D>
 void Simulation<D>::buildSkinnedNeighbours() {
   listCells_->build(store_);
   neighbours_.buildWithSkin(store_, *listCells_, 2.0 * h_);
-  for (int d = 0; d < D; ++d) listPositions_[d] = store_.x()[d].head(store_.nFluid);
+  for (int d = 0; d < D; ++d) listPositions_[d] = store_.x()[d].head(store_.nOwned());
   listStale_ = false;
   ++neighbourBuilds_;
 }
@@ -422,7 +422,7 @@ void Simulation<D>::restore(ParticleStore<D> store, double time_s, long steps) {
 template <int D>
 void Simulation<D>::handleEscapees() {
   ParticleStore<D>& s = store_;
-  const ParticleRange fluid = s.fluid();
+  const ParticleRange fluid = s.owned();
   Eigen::Index outside = 0;
 #pragma omp parallel for schedule(static) reduction(+ : outside) if (fluid.size() >= kMinParallelStreaming)
   for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) outside += wrapIntoDomain(i) ? 0 : 1;

@@ -80,8 +80,8 @@ std::string bindingRule(const StepLimits& lim, const Settings& st) {
 template <int D>
 StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   const double h = smoothingLength_m(settings);
-  const double v2max = reduceOver(s.fluid(), LargestNorm2<D>{s.v()}).value;
-  const double a2max = reduceOver(s.fluid(), LargestNorm2<D>{s.dvdt()}).value;
+  const double v2max = reduceOver(s.owned(), LargestNorm2<D>{s.v()}).value;
+  const double a2max = reduceOver(s.owned(), LargestNorm2<D>{s.dvdt()}).value;
   StepLimits lim;
   lim.cfl_s = kCflCoefficient * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
   const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <fstream>
 #include <iterator>
 #include <type_traits>
@@ -133,6 +134,10 @@ void writeCheckpoint(const fs::path& file, const std::string& resolvedToml, doub
                      const ParticleStore<D>& s, const RunProgress& pr,
                      const std::vector<std::string>& timeseriesRows,
                      const std::vector<PvdSeries::Frame>& frames) {
+  // A checkpoint holds one process's own particles; a halo is rebuilt from the other domains.
+  if (s.nHalo != 0)
+    throw std::invalid_argument(fmt::format("checkpoint {}: the store holds {} halo particles; a checkpoint is "
+                                            "written without a halo", file.string(), s.nHalo));
   Writer w;
   w.bytes(kMagic, sizeof kMagic);
   w.put<std::uint32_t>(kVersion);

@@ -226,6 +226,10 @@ vtkNew<vtkUnstructuredGrid> buildGrid(const FrameView<D>& frame, double time_s,
 
 template <int D>
 FrameView<D> frameView(const ParticleStore<D>& store) {
+  // A frame shows each particle once: a halo particle belongs to another domain's piece.
+  if (store.nHalo != 0)
+    throw std::invalid_argument("a frame is written without a halo (the store holds " + std::to_string(store.nHalo) +
+                                " halo particles)");
   const Eigen::Index n = store.size();
   assert(static_cast<Eigen::Index>(store.kind.size()) == n && static_cast<Eigen::Index>(store.id.size()) == n);
   FrameView<D> f;

@@ -56,7 +56,7 @@ inline void artificialStressOf(ParticleStore<D>& s, Eigen::Index i, double epsil
 
 template <int D>
 void artificialStressPass(ParticleStore<D>& s, const WallActivity<D>& visits, double epsilon) {
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nFluid;  // the halo too: R is its own (exchanged) stress's
 #pragma omp parallel for schedule(static) if (n >= kMinParallelStreaming)
   for (Eigen::Index i = 0; i < n; ++i) artificialStressOf(s, i, epsilon);
   const auto boundary = visits.boundary();

@@ -19,7 +19,7 @@ namespace sph {
 
 template <int D>
 void cohesionPass(ParticleStore<D>& s, const CellList<D>& cells, const kernels::TartakovskyMeakinCohesion<D>& force) {
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelNeighbour)
   for (Eigen::Index i = 0; i < n; ++i) {
     std::array<double, D> F{};

@@ -47,7 +47,7 @@ class ContactAngle {
   void apply(ParticleStore<D>& s, const CellList<D>& cells, const Kernel& kernel) {
     using Vec = Eigen::Matrix<double, D, 1>;
     if (normals_.size() != static_cast<std::size_t>(s.nWall)) normals_ = wallNormals(s);
-    const Eigen::Index n = s.nFluid;
+    const Eigen::Index n = s.nOwned();
     const Eigen::Index wallEnd = s.wallBegin() + s.nWall;
     auto normal = s.template column<Field::SurfaceNormal>();
     auto& weight = s.template column<Field::ContactLine>();

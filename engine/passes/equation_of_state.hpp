@@ -10,7 +10,7 @@ namespace sph {
 
 template <int D>
 void equationOfStatePass(ParticleStore<D>& s, const kernels::Tait& eos) {
-  const ParticleRange fluid = s.fluid();
+  const ParticleRange fluid = s.fluid();  // the halo too: its p is its exchanged rho's
 #pragma omp parallel for schedule(static) if (fluid.size() >= kMinParallelStreaming)
   for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) s.p()[i] = eos.pressure(s.rhoPred()[i]);
 }

@@ -63,12 +63,11 @@ class ParticleShifting {
   /// must be built on the current positions.
   template <class Neighbours, class Kernel>
   void apply(ParticleStore<D>& s, const Neighbours& cells, const Kernel& kernel, double dt_s) {
-    const ParticleRange fluid = s.fluid();  // the scratch arrays are indexed from its start, 0
-    const Eigen::Index n = fluid.size();
+    const Eigen::Index n = s.nOwned();  // the particles shifted; the scratch arrays start at 0 too
     const bool summed = summed_;
     summed_ = false;
     const double wDx = kernel.W(dx_);
-    const double uMax2 = reduceOver(fluid, LargestNorm2<D>{s.v()}).value;
+    const double uMax2 = reduceOver(s.owned(), LargestNorm2<D>{s.v()}).value;
     const double scale = coefficient_ * kernel.h * std::sqrt(uMax2) * dt_s;
     if (scale == 0.0) return;
     const bool parallel = n >= kMinParallelNeighbour;
@@ -99,7 +98,7 @@ class ParticleShifting {
       if (divR_[i] >= kSurfaceDivR) continue;
       std::atomic_ref<std::uint8_t>(nearSurface_[i]).store(1, std::memory_order_relaxed);
       cells.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double) {
-        if (fluid.contains(j)) std::atomic_ref<std::uint8_t>(nearSurface_[j]).store(1, std::memory_order_relaxed);
+        if (j < n) std::atomic_ref<std::uint8_t>(nearSurface_[j]).store(1, std::memory_order_relaxed);
       });
     }
 
@@ -235,11 +234,12 @@ class ParticleShifting {
   }
 
  private:
-  /// The scratch arrays for the store's fluid particles, and grad C = 0, div r = +inf for its
-  /// walls and dummies, so that sweep 2 reads a wall neighbour's entry as "not at a surface"
-  /// without a branch.
+  /// The scratch arrays for the store's owned fluid particles, and grad C = 0, div r = +inf for
+  /// the rest (halo, walls and dummies), so that sweep 2 reads a wall neighbour's entry as "not at
+  /// a surface" without a branch. (A halo particle's entries would need an exchange between the
+  /// sweeps: docs/mpi.md.)
   void resize(const ParticleStore<D>& s) {
-    const Eigen::Index n = s.nFluid, all = s.size();
+    const Eigen::Index n = s.nOwned(), all = s.size();
     if (divR_.size() == all && nFluid_ == n) return;
     for (int d = 0; d < D; ++d) {
       gradC_[d].resize(all);
@@ -257,7 +257,7 @@ class ParticleShifting {
   std::array<Eigen::ArrayXd, D> gradC_, shift_;
   Eigen::ArrayXd divR_;
   std::vector<std::uint8_t> nearSurface_;  ///< 1: at a free surface or within the support of one
-  Eigen::Index nFluid_ = -1;               ///< the fluid count the arrays were sized for
+  Eigen::Index nFluid_ = -1;               ///< the owned fluid count the arrays were sized for
   bool summed_ = false;                    ///< gradC_, divR_ hold a rider's sums for the next apply
 };
 

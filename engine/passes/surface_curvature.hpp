@@ -48,7 +48,7 @@ template <int D, class Neighbours, class Kernel>
 void surfaceCurvaturePass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                           const SurfaceDepth& depth) {
   using Mat = Eigen::Matrix<double, D, D>;
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned(), nFluid = s.nFluid;  // updated; fluid neighbours
   const auto normal = s.template column<Field::SurfaceNormal>();
   const auto& flag = s.template column<Field::SurfaceFlag>();
   auto& kappa = s.template column<Field::Curvature>();
@@ -67,7 +67,7 @@ void surfaceCurvaturePass(ParticleStore<D>& s, const Neighbours& neighbours, con
     double colour = s.m()[i] / s.rhoPred()[i] * kernel.W(0.0);
     neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>& x_ij, double r) {
       colour += s.m()[j] / s.rhoPred()[j] * kernel.W(r);
-      if (j >= n || !reliable(j)) return;
+      if (j >= nFluid || !reliable(j)) return;
       const double f = kernel.gradFactor(r) * s.m()[j] / s.rhoPred()[j];
       for (int a = 0; a < D; ++a) {
         const double dn = normal[a][j] - ni[a];

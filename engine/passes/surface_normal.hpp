@@ -29,7 +29,7 @@ inline constexpr double kFreeSurfaceDivR = 0.75;
 /// `neighbours`: the step's NeighbourList (or a CellList: the same pairs in the same order).
 template <int D, class Neighbours, class Kernel>
 void surfaceNormalPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned();
   auto gradC = s.template column<Field::ColourGradient>();
   auto& flag = s.template column<Field::SurfaceFlag>();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelNeighbour)

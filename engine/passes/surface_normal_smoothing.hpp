@@ -28,7 +28,7 @@ inline constexpr double kReliableNormal = 0.1;
 /// `neighbours`: as surfaceNormalPass's.
 template <int D, class Neighbours, class Kernel>
 void surfaceNormalSmoothingPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned(), nFluid = s.nFluid;  // updated; fluid neighbours
   const auto gradC = s.template column<Field::ColourGradient>();
   auto normal = s.template column<Field::SurfaceNormal>();
   const double min2 = (kReliableNormal / kernel.h) * (kReliableNormal / kernel.h);
@@ -47,7 +47,7 @@ void surfaceNormalSmoothingPass(ParticleStore<D>& s, const Neighbours& neighbour
     std::array<double, D> sum{};
     if (addWeighted(sum, i, w0))
       neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-        if (j < n) addWeighted(sum, j, kernel.W(r));
+        if (j < nFluid) addWeighted(sum, j, kernel.W(r));
       });
     double len2 = 0.0;
     for (int d = 0; d < D; ++d) len2 += sum[d] * sum[d];

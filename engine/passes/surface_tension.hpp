@@ -26,7 +26,7 @@ namespace sph {
 /// `neighbours`: as surfaceNormalPass's.
 template <int D, class Neighbours, class Kernel>
 void surfaceTensionPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel, double sigma_Nm) {
-  const Eigen::Index n = s.nFluid;
+  const Eigen::Index n = s.nOwned(), nFluid = s.nFluid;  // updated; fluid neighbours
   const auto gradC = s.template column<Field::ColourGradient>();
   const auto& flag = s.template column<Field::SurfaceFlag>();
   const auto& kappa = s.template column<Field::Curvature>();
@@ -39,7 +39,7 @@ void surfaceTensionPass(ParticleStore<D>& s, const Neighbours& neighbours, const
       w = w0;
     }
     neighbours.forEachNeighbor(s, i, [&](Eigen::Index j, const std::array<double, D>&, double r) {
-      if (j >= n || !(flag[j] > 0.0)) return;
+      if (j >= nFluid || !(flag[j] > 0.0)) return;
       const double W = kernel.W(r);
       kw += kappa[j] * W;
       w += W;

@@ -17,7 +17,7 @@ namespace sph {
 /// `neighbours`: the step's NeighbourList or the CellList itself.
 template <int D, class Neighbours, class Kernel>
 void transportStressPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel) {
-  const ParticleRange fluid = s.fluid();
+  const ParticleRange fluid = s.owned();
   // A_j^ab = rho_j v_j^a dv_j^b, formed inside the pair loop from the stored fields (no array).
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) {

@@ -20,7 +20,7 @@ namespace sph {
 
 template <int D>
 void transportShiftPass(ParticleStore<D>& s, double dt_s) {
-  const ParticleRange fluid = s.fluid();
+  const ParticleRange fluid = s.owned();
   const double half = 0.5 * dt_s;
   for (int d = 0; d < D; ++d) {
     double* dv = s.vShift()[d].data();
@@ -34,7 +34,7 @@ void transportShiftPass(ParticleStore<D>& s, double dt_s) {
 template <int D, class Neighbours, class Kernel>
 void transportAccelerationPass(ParticleStore<D>& s, const Neighbours& neighbours, const Kernel& kernel,
                                double backgroundPressure_Pa) {
-  const ParticleRange fluid = s.fluid();
+  const ParticleRange fluid = s.owned();
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = fluid.begin; i < fluid.end; ++i) {
     const double vi = s.m()[i] / s.rhoPred()[i];

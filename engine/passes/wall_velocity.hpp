@@ -48,7 +48,7 @@ class WallVelocity {
       slip_.assign(static_cast<std::size_t>(s.nWall), std::array<double, D>{});
       if (lambda_ > 0.0) normals_ = wallNormals(s);
     }
-    const ParticleRange fluid = s.fluid();
+    const ParticleRange fluid = s.fluid();  // the halo too: its no-slip velocity is its exchanged vPred
     for (int d = 0; d < D; ++d) s.vNoSlip()[d].segment(fluid.begin, fluid.size()) = s.vPred()[d].segment(fluid.begin, fluid.size());
     // The walls first: the dummies read their slip.
     const auto walls = visits.walls();

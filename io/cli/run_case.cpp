@@ -250,7 +250,7 @@ class RunLoop {
   }
   void reportFailure(const HealthProblem& pb);
   static double maxFluidSpeed(const ParticleStore<D>& s) {
-    return std::sqrt(reduceOver(s.fluid(), LargestNorm2<D>{s.v()}).value);
+    return std::sqrt(reduceOver(s.owned(), LargestNorm2<D>{s.v()}).value);
   }
   double eps() const { return 1e-9 * st_.time.end_s; }
   void progressLine(double start, double& lastReport, bool tty) const;
@@ -331,7 +331,7 @@ int RunLoop<D>::run() {
     try {
       const auto ids = sim_.advance(pr_.dt_s);
       particleSteps_ += static_cast<double>(sim_.store().size());
-      fluidParticleSteps_ += static_cast<double>(sim_.store().nFluid);
+      fluidParticleSteps_ += static_cast<double>(sim_.store().nOwned());
       if (!ids.empty()) {
         pr_.dropped += static_cast<long>(ids.size());
         std::string list;
@@ -347,7 +347,7 @@ int RunLoop<D>::run() {
       failed = true;
       break;
     }
-    if (sim_.store().nFluid == 0) {
+    if (sim_.store().nOwned() == 0) {
       std::fprintf(stderr, "\nerror: t = %.6g s: no fluid particle is left in the domain\n", sim_.time());
       exitCode = kRunFailed;
       break;

@@ -1,0 +1,164 @@
+// Halo particles come in without touching the passes (issue 20): a domain that holds its own
+// fluid particles plus, after them, a halo of copies of the other fluid particles within reach
+// gets, for its own particles, the rates the whole scene gives them; no pass writes a halo row.
+// The store's ranges carry this: every fluid pass updates owned(), and takes fluid() (owned and
+// halo) as its fluid neighbours.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <unordered_map>
+
+#include "bench/bench_scenes.hpp"
+#include "engine/passes/hydro.hpp"
+
+using namespace sph;
+using namespace sph::bench;
+
+namespace {
+
+/// A store of `from`'s particles: the fluid ones `owned` says, then the fluid ones `halo` says
+/// (as the halo), then every wall and dummy particle; every active field copied.
+template <int D, class Owned, class Halo>
+ParticleStore<D> domainOf(const ParticleStore<D>& from, const Owned& owned, const Halo& halo) {
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < from.nFluid; ++i)
+    if (owned(i)) rows.push_back(i);
+  const auto nOwned = static_cast<Eigen::Index>(rows.size());
+  for (Eigen::Index i = 0; i < from.nFluid; ++i)
+    if (!owned(i) && halo(i)) rows.push_back(i);
+  const Eigen::Index nHalo = static_cast<Eigen::Index>(rows.size()) - nOwned;
+  for (Eigen::Index i = from.wallBegin(); i < from.size(); ++i) rows.push_back(i);
+
+  ParticleStore<D> s;
+  s.resize(nOwned + nHalo, from.nWall, from.nDummy);
+  s.nHalo = nHalo;
+  for (const FieldInfo& f : kFields) {
+    if (!from.isActive(f.field)) continue;
+    if (!s.isActive(f.field)) s.activate(f.field);
+    const auto src = from.columns(f.field);
+    const auto dst = s.columns(f.field);
+    for (std::size_t c = 0; c < src.size(); ++c)
+      for (std::size_t k = 0; k < rows.size(); ++k) dst[c][static_cast<Eigen::Index>(k)] = src[c][rows[k]];
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    s.kind[k] = from.kind[static_cast<std::size_t>(rows[k])];
+    s.id[k] = from.id[static_cast<std::size_t>(rows[k])];
+  }
+  s.nearestWall = from.nearestWall;  // relative to wallBegin(): the same walls in the same order
+  return s;
+}
+
+/// The drop's sweeps (velocity gradient, then hydro with stress, AV, gravity and energy) on `s`,
+/// with `haloStress` run between them: what a halo exchange of tau does.
+template <int D, class Exchange>
+void sweeps(PassScene<D>& sc, ParticleStore<D>& s, const Exchange& haloStress) {
+  std::array<double, D> lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo[d] = std::min(sc.settings.domain.min[d], sc.store.x()[d].minCoeff());
+    hi[d] = std::max(sc.settings.domain.max[d], sc.store.x()[d].maxCoeff());
+  }
+  CellList<D> cells(lo, hi, sc.kernel.support());
+  cells.build(s);
+  NeighbourList<D> list;
+  list.build(s, cells);
+  velocityGradientPass(s, list, sc.kernel, NewtonianLaw{sc.settings.physics.viscosity_Pas});
+  haloStress(s);
+  hydroPass<D, HydroTerms<true, true, true>>(s, list, sc.kernel, sc.av, kernels::NoLaplacianViscosity{},
+                                             sc.settings.physics.gravity_ms2);
+}
+
+struct Rates {
+  double maxDiff = 0.0, scale = 0.0;  ///< largest |domain - whole| over the owned rows, largest |whole|
+  void add(double domain, double whole) {
+    maxDiff = std::max(maxDiff, std::abs(domain - whole));
+    scale = std::max(scale, std::abs(whole));
+  }
+};
+
+/// Each rate and the stress of the owned rows of `dom` against the same particles (by id) of `whole`.
+template <int D>
+std::vector<Rates> compareOwned(const ParticleStore<D>& dom, const ParticleStore<D>& whole) {
+  std::unordered_map<std::int64_t, Eigen::Index> row;
+  for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
+  std::vector<Rates> r(D + 2 + ParticleStore<D>::kStressComponents);
+  for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
+    const Eigen::Index w = row.at(dom.id[static_cast<std::size_t>(i)]);
+    for (int d = 0; d < D; ++d) r[d].add(dom.dvdt()[d][i], whole.dvdt()[d][w]);
+    r[D].add(dom.drhodt()[i], whole.drhodt()[w]);
+    r[D + 1].add(dom.dedt()[i], whole.dedt()[w]);
+    for (int c = 0; c < ParticleStore<D>::kStressComponents; ++c)
+      r[D + 2 + c].add(dom.tau()[c][i], whole.tau()[c][w]);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(Halo, ResizeHaloKeepsOwnedAndBoundaryParticles) {
+  const ParticleStore<2> before = passScene<2>(10000).store;
+  ParticleStore<2> s = before;
+  s.resizeHalo(7);
+  ASSERT_EQ(s.nHalo, 7);
+  ASSERT_EQ(s.nOwned(), before.nFluid);
+  ASSERT_EQ(s.nFluid, before.nFluid + 7);
+  ASSERT_EQ(s.size(), before.size() + 7);
+  for (Eigen::Index i = 0; i < s.nOwned(); ++i) ASSERT_EQ(s.x()[0][i], before.x()[0][i]);
+  for (Eigen::Index k = 0; k < 7; ++k) {
+    EXPECT_EQ(s.x()[0][s.nOwned() + k], 0.0);
+    EXPECT_EQ(s.id[static_cast<std::size_t>(s.nOwned() + k)], -1);
+    EXPECT_EQ(s.kind[static_cast<std::size_t>(s.nOwned() + k)], Kind::Fluid);
+  }
+  for (Eigen::Index b = 0; b < before.nWall + before.nDummy; ++b) {
+    ASSERT_EQ(s.x()[1][s.wallBegin() + b], before.x()[1][before.wallBegin() + b]);
+    ASSERT_EQ(s.p()[s.wallBegin() + b], before.p()[before.wallBegin() + b]);
+    ASSERT_EQ(s.kind[static_cast<std::size_t>(s.wallBegin() + b)], before.kind[static_cast<std::size_t>(before.wallBegin() + b)]);
+  }
+  s.resizeHalo(0);
+  EXPECT_EQ(s.nFluid, before.nFluid);
+  EXPECT_TRUE((s.x()[1] == before.x()[1]).all());
+  EXPECT_EQ(s.id, before.id);
+}
+
+// Half the scene (x below the middle) as a domain, with the other half's particles within reach
+// (2h plus a spacing) as its halo. The sums take the same pairs in another order (a halo particle
+// sits after every owned one, not among them), so the rates agree to rounding: each is a sum of
+// ~30 pair terms, whose rounding is a few 1e-16 of the largest of them (measured: at most 3e-16
+// of the largest rate); 1e-13 of the largest rate leaves room for the terms' cancellation and is
+// still 1e9 times smaller than what a missing neighbour changes (the check without the halo below).
+TEST(Halo, OwnedParticlesGetTheWholeScenesRatesWithAHalo) {
+  PassScene<2>& sc = passScene<2>(10000);
+  sc.refresh();
+  omp_set_num_threads(2);
+  ParticleStore<2> whole = sc.store;
+  sweeps(sc, whole, [](ParticleStore<2>&) {});
+
+  const auto& x = sc.store.x()[0];
+  const double cut_m = 0.5 * (x.head(sc.store.nFluid).minCoeff() + x.head(sc.store.nFluid).maxCoeff());
+  const double reach_m = sc.kernel.support() + sc.settings.numerics.spacing_m;
+  const auto owned = [&](Eigen::Index i) { return x[i] < cut_m; };
+  ParticleStore<2> dom = domainOf<2>(sc.store, owned, [&](Eigen::Index i) { return x[i] < cut_m + reach_m; });
+  ASSERT_GT(dom.nHalo, 100);
+  // The exchange: the halo's stress from its own domain (here the whole scene's sweep).
+  sweeps(sc, dom, [&](ParticleStore<2>& s) {
+    std::unordered_map<std::int64_t, Eigen::Index> row;
+    for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
+    for (Eigen::Index i = s.nOwned(); i < s.nFluid; ++i)
+      for (int c = 0; c < 3; ++c) s.tau()[c][i] = whole.tau()[c][row.at(s.id[static_cast<std::size_t>(i)])];
+  });
+  const auto with = compareOwned(dom, whole);
+  for (std::size_t k = 0; k < with.size(); ++k) EXPECT_LE(with[k].maxDiff, 1e-13 * with[k].scale) << "rate " << k;
+  for (std::size_t k : {0, 1, 2, 3, 4}) EXPECT_GT(with[k].scale, 0.0) << "rate " << k;  // dv/dt, drho/dt, de/dt, tau_xx
+  // No pass wrote a halo row: their rates are as resize left them, zero.
+  for (Eigen::Index i = dom.nOwned(); i < dom.nFluid; ++i) {
+    ASSERT_EQ(dom.dvdt()[0][i], 0.0);
+    ASSERT_EQ(dom.drhodt()[i], 0.0);
+  }
+
+  // Not vacuous: without the halo the particles near the cut lose neighbours, and their rates
+  // differ by far more than the tolerance above.
+  ParticleStore<2> bare = domainOf<2>(sc.store, owned, [](Eigen::Index) { return false; });
+  sweeps(sc, bare, [](ParticleStore<2>&) {});
+  const auto without = compareOwned(bare, whole);
+  EXPECT_GT(without[0].maxDiff, 1e-4 * without[0].scale);
+  EXPECT_GT(without[2].maxDiff, 1e-4 * without[2].scale);
+}
