@@ -131,7 +131,15 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
     std::function<void(double)> run;
     std::string detail = "";
     std::vector<Field> writes = {};  ///< the optional fields it writes: allocated when it runs
+    std::vector<Field> haloReads = {};  ///< StepPass::haloReads
   };
+  using F = Field;
+  // What the fluid sweeps read of their neighbours j besides x_ij: V_j = m_j / rho_j and v_j.
+  const std::vector<Field> volumeAndVelocity{F::Mass, F::DensityPred, F::VelocityPred};
+  std::vector<Field> hydroReads{F::Mass, F::DensityPred, F::VelocityPred, F::Pressure};
+  if (sc.stress) hydroReads.push_back(F::Stress);
+  if (sc.artificialStress) hydroReads.push_back(F::ArtificialStress);
+  if (sc.laplacianViscosity) hydroReads.push_back(F::NoSlipVelocity);
   // The step, in the order it runs. One entry a pass: its name, when the scheme runs it, whether it
   // is part of the force evaluation, what it does, and the optional fields it writes.
   Declared table[] = {
@@ -141,7 +149,8 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
        [this, kernel](double dt) {
          if (scheme_.stress) shifting_->apply(store_, neighbours_, kernel, dt);
          else shifting_->apply(store_, *cells_, kernel, dt);
-       }},
+       },
+       "", {}, {F::Mass, F::DensityPred}},
       {"transport_shift", sc.transportVelocity, false, [this](double dt) { transportShiftPass(store_, dt); }, "",
        {Field::TransportShift}},
       {"kick_drift", true, false,
@@ -149,39 +158,43 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
          integrator_.kickDrift(store_, dt);
          handleEscapees();
        }},
-      {"cell_list", true, true, [this](double) { rebuildCells(); }},
-      {"neighbour_list", sc.neighbourList(), true, [this](double) { updateNeighbours(); }},
+      {"cell_list", true, true, [this](double) { rebuildCells(); }, "", {}, {F::Position}},
+      {"neighbour_list", sc.neighbourList(), true, [this](double) { updateNeighbours(); }, "", {}, {F::Position}},
       // On this step's cell list: the wall and dummy particles the wall passes below visit.
       {"wall_activity", sc.walls, true, [this](double) { wallActivity_.update(store_, *cells_); }},
-      {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }},
+      {"equation_of_state", true, true, [this](double) { equationOfStatePass(store_, eos_); }, "", {}, {F::DensityPred}},
       {"wall_pressure", sc.walls, true,
        [this, kernel, g](double) {
          wallPressurePass(store_, *cells_, wallActivity_, kernel, eos_, g, settings_.physics.clampWallPressure);
-       }},
+       },
+       "", {}, {F::Pressure, F::DensityPred}},
       // Before the sweeps that read the walls' velocities.
-      {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, wallActivity_, kernel); }},
+      {"wall_slip", sc.wallSlip, true, [this, kernel](double) { wallSlip_->apply(store_, *cells_, wallActivity_, kernel); },
+       "", {}, volumeAndVelocity},
       // With shifting, the sweep also sums the concentration gradient of the next step's shift:
       // its pairs and positions are the ones that shift sees (one walk over the pairs fewer).
       sc.gradientCorrection ? Declared{"velocity_gradient", sc.stress, true, velocityGradient(std::true_type{}),
                                        sc.particleShifting ? "corrected+concentration_gradient" : "corrected",
-                                       law.writes()}
+                                       law.writes(), volumeAndVelocity}
                             : Declared{"velocity_gradient", sc.stress, true, velocityGradient(std::false_type{}),
-                                       sc.particleShifting ? "concentration_gradient" : "", law.writes()},
+                                       sc.particleShifting ? "concentration_gradient" : "", law.writes(), volumeAndVelocity},
       {"wall_stress", sc.stress && sc.walls, true, [this, kernel, law](double) { wallStressPass(store_, *cells_, wallActivity_, kernel, law); },
-       "", law.writes()},
+       "", law.writes(), volumeAndVelocity},
       // On the stress the momentum equation sees: the law's (fluid, walls, dummies) and the pressure.
       {"artificial_stress", sc.artificialStress, true,
        [this](double) { artificialStressPass(store_, wallActivity_, settings_.numerics.artificialStress); }, "",
-       {Field::ArtificialStress}},
+       {Field::ArtificialStress}, {F::Stress}},
       {"wall_velocity", sc.laplacianViscosity, true,
        [this, kernel](double) { wallVelocity_->apply(store_, *cells_, wallActivity_, kernel); },
-       sc.wallVelocitySlip ? "navier_slip" : "", {Field::NoSlipVelocity}},
-      {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{}},
+       sc.wallVelocitySlip ? "navier_slip" : "", {Field::NoSlipVelocity}, {F::VelocityPred}},
+      {"hydro", true, true, hydro, hydroTerms, sc.energy ? std::vector<Field>{Field::EnergyRate} : std::vector<Field>{},
+       hydroReads},
       // After the hydro sweep, which sets dv/dt: the surface force adds to it.
       {"surface_normal", sc.surfaceTension, true, [this, kernel](double) { surfaceNormalPass(store_, neighbours_, kernel); },
-       "", {Field::ColourGradient, Field::SurfaceFlag}},
+       "", {Field::ColourGradient, Field::SurfaceFlag}, {F::Mass, F::DensityPred}},
       {"surface_normal_smoothing", sc.surfaceTension, true,
-       [this, kernel](double) { surfaceNormalSmoothingPass(store_, neighbours_, kernel); }, "", {Field::SurfaceNormal}},
+       [this, kernel](double) { surfaceNormalSmoothingPass(store_, neighbours_, kernel); }, "", {Field::SurfaceNormal},
+       {F::Mass, F::DensityPred, F::ColourGradient}},
       // On the smoothed normals, before the curvature is taken of them.
       {"contact_angle", sc.contactAngle, true, [this, kernel](double) { contactAngle_->apply(store_, *cells_, kernel); },
        "", {Field::ContactLine}},
@@ -189,9 +202,10 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
        [this, kernel, depth = sc.surfaceTension ? SurfaceDepth::forKernel<D>(kernel) : SurfaceDepth{}](double) {
          surfaceCurvaturePass(store_, neighbours_, kernel, depth);
        },
-       "", {Field::Curvature}},
+       "", {Field::Curvature}, {F::Mass, F::DensityPred, F::SurfaceNormal, F::SurfaceFlag}},
       {"surface_tension", sc.surfaceTension, true,
-       [this, kernel](double) { surfaceTensionPass(store_, neighbours_, kernel, settings_.physics.surfaceTension_Nm); }},
+       [this, kernel](double) { surfaceTensionPass(store_, neighbours_, kernel, settings_.physics.surfaceTension_Nm); },
+       "", {}, {F::SurfaceFlag, F::Curvature}},
       // Range h_c = the kernel's support, the cell list's cutoff; n = 1 / dx^D, the lattice's.
       {"cohesion", sc.cohesion, true,
        [this, force = kernels::TartakovskyMeakinCohesion<D>::forSurfaceTension(
@@ -199,16 +213,17 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
          cohesionPass(store_, *cells_, force);
        }},
       // Reads this drift's shift: before the new a~.
-      {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); }},
+      {"transport_stress", sc.transportVelocity, true, [this, kernel](double) { transportStressPass(store_, neighbours_, kernel); },
+       "", {}, {F::Mass, F::DensityPred, F::VelocityPred, F::TransportShift}},
       {"transport_acceleration", sc.transportVelocity, true,
        [this, kernel](double) { transportAccelerationPass(store_, neighbours_, kernel, transportPressure_Pa_); }, "",
-       {Field::TransportAcceleration}},
+       {Field::TransportAcceleration}, {F::Mass, F::DensityPred}},
       {"kick", true, false, [this](double dt) { integrator_.kick(store_, dt); }},
   };
   for (Declared& p : table) {
     if (!p.enabled) continue;
     for (Field f : p.writes) activate(f);
-    step_.push_back(StepPass{p.name, p.detail, p.forces, std::move(p.run)});
+    step_.push_back(StepPass{p.name, p.detail, p.forces, std::move(p.run), std::move(p.haloReads)});
   }
 }
 
@@ -391,6 +406,7 @@ std::vector<std::int64_t> Simulation<D>::advance(double dt) {
   dropped_.clear();
   for (StepPass& p : step_) {
     ScopedTimer t(p.seconds);
+    if (haloExchange_ && !p.haloReads.empty()) haloExchange_(p, store_);
     p.run(dt);
   }
   time_s_ += dt;

@@ -52,6 +52,11 @@ struct StepPass {
   std::string detail;  ///< its compile-time terms or variant, for `sph info` (empty if none)
   bool forces;         ///< part of the force evaluation (run once more at set-up, for the initial rates)
   std::function<void(double dt_s)> run;
+  /// The fields it reads of halo particles (as their neighbours, or as its own input over
+  /// fluid()), each as the particle's owner has it at this point of the step: what a halo
+  /// exchange brings up to date before the pass runs (docs/mpi.md). Position, brought before the
+  /// cell list, holds for the rest of the step. Empty: it reads nothing of the halo.
+  std::vector<Field> haloReads;
   double seconds = 0.0;  ///< wall-clock time spent in it so far
 
   /// name(detail), as `sph info` lists it.
@@ -107,6 +112,11 @@ class Simulation {
   StepLimits limits() const { return stepLimits(store_, settings_); }
   /// The step the next advance() will take: the fixed one, or safety x the current limit.
   double nextStep() const;
+
+  /// Called before each pass that reads halo fields (StepPass::haloReads), with the pass and the
+  /// store: a halo exchange. Unset (a single process), nothing is called.
+  using HaloExchange = std::function<void(const StepPass& pass, ParticleStore<D>& store)>;
+  void setHaloExchange(HaloExchange exchange) { haloExchange_ = std::move(exchange); }
 
   /// Advance one step of `dt` seconds. Fluid particles that leave the domain are dropped
   /// (their ids returned) or, under ExitPolicy::Error, a DomainExitError is thrown after the
@@ -182,6 +192,7 @@ class Simulation {
   /// The wall and dummy particles the wall passes visit this step (the wall_activity pass).
   WallActivity<D> wallActivity_;
   std::vector<StepPass> step_;
+  HaloExchange haloExchange_;  ///< empty in a single process
   std::vector<std::int64_t> dropped_;  ///< ids of the fluid particles the current step dropped
 
   double time_s_ = 0.0;

@@ -6,10 +6,16 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
+#include <string_view>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "bench/bench_scenes.hpp"
 #include "engine/passes/hydro.hpp"
+#include "engine/scene_builder.hpp"
+#include "engine/simulation.hpp"
 
 using namespace sph;
 using namespace sph::bench;
@@ -161,4 +167,113 @@ TEST(Halo, OwnedParticlesGetTheWholeScenesRatesWithAHalo) {
   const auto without = compareOwned(bare, whole);
   EXPECT_GT(without[0].maxDiff, 1e-4 * without[0].scale);
   EXPECT_GT(without[2].maxDiff, 1e-4 * without[2].scale);
+}
+
+namespace {
+
+/// A particle's row in `s` by id (fluid particles).
+template <int D>
+std::unordered_map<std::int64_t, Eigen::Index> rowsById(const ParticleStore<D>& s) {
+  std::unordered_map<std::int64_t, Eigen::Index> row;
+  for (Eigen::Index i = 0; i < s.nFluid; ++i) row[s.id[static_cast<std::size_t>(i)]] = i;
+  return row;
+}
+
+/// The largest |a - b| over `dom`'s owned rows against the same particles of `whole`, relative
+/// to the largest |b|, for each component of field f.
+template <int D>
+double largestOwnedDifference(const ParticleStore<D>& dom, const ParticleStore<D>& whole, Field f) {
+  const auto row = rowsById(whole);
+  double diff = 0.0, scale = 0.0;
+  const auto a = dom.columns(f);
+  const auto b = whole.columns(f);
+  for (std::size_t c = 0; c < a.size(); ++c)
+    for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
+      const double w = b[c][row.at(dom.id[static_cast<std::size_t>(i)])];
+      diff = std::max(diff, std::abs(a[c][i] - w));
+      scale = std::max(scale, std::abs(w));
+    }
+  return scale > 0.0 ? diff / scale : diff;
+}
+
+/// Three steps of the dam break (the drop's scheme: stress, AV, gravity, energy, walls) on the
+/// whole scene and on half of it with a halo. The halo exchange brings, before each pass that
+/// declares halo reads, exactly those fields from the whole run's store at the same point of the
+/// same step (recorded there); `skip` leaves one field of one pass out. Returns the largest
+/// relative difference of the owned particles' fields from the whole run's after the steps.
+struct LockstepResult {
+  double position, velocity, density, acceleration, densityRate, stress;
+  Eigen::Index nOwned, nHalo;
+};
+LockstepResult lockstep(std::string_view skipPass = "", Field skipField = Field::Count) {
+  const Settings st = scalingScene(2, 10000);
+  Simulation<2> whole(st, buildScene<2>(st));
+  for (int k = 0; k < 3; ++k) whole.advance(whole.nextStep());  // some flow, stress and rates
+
+  const auto& x = whole.store().x()[0];
+  const Eigen::Index n = whole.store().nFluid;
+  const double cut_m = 0.5 * (x.head(n).minCoeff() + x.head(n).maxCoeff());
+  // A wall particle an owned one sees reads the fluid within 2h of itself: 4h in all, and a
+  // spacing for the steps' motion.
+  const double reach_m = 2.0 * 2.0 * whole.smoothingLength() + st.numerics.spacing_m;
+  Simulation<2> dom(st, domainOf<2>(whole.store(), [&](Eigen::Index i) { return x[i] < cut_m; },
+                                    [&](Eigen::Index i) { return x[i] < cut_m + reach_m; }));
+
+  std::vector<std::pair<std::string, ParticleStore<2>>> seen;
+  whole.setHaloExchange([&](const StepPass& pass, ParticleStore<2>& s) { seen.emplace_back(pass.name, s); });
+  std::size_t next = 0;
+  dom.setHaloExchange([&](const StepPass& pass, ParticleStore<2>& s) {
+    const auto& [name, from] = seen.at(next++);
+    EXPECT_EQ(name, pass.name);
+    const auto row = rowsById(from);
+    for (Field f : pass.haloReads) {
+      if (pass.name == skipPass && f == skipField) continue;
+      const auto src = from.columns(f);
+      const auto dst = s.columns(f);
+      for (std::size_t c = 0; c < src.size(); ++c)
+        for (Eigen::Index i = s.nOwned(); i < s.nFluid; ++i) dst[c][i] = src[c][row.at(s.id[static_cast<std::size_t>(i)])];
+    }
+  });
+  for (int k = 0; k < 3; ++k) {
+    const double dt = whole.nextStep();
+    seen.clear();
+    next = 0;
+    whole.advance(dt);
+    dom.advance(dt);
+    EXPECT_EQ(next, seen.size());
+  }
+  const ParticleStore<2>& a = dom.store();
+  const ParticleStore<2>& b = whole.store();
+  return {largestOwnedDifference(a, b, Field::Position), largestOwnedDifference(a, b, Field::Velocity),
+          largestOwnedDifference(a, b, Field::Density), largestOwnedDifference(a, b, Field::Acceleration),
+          largestOwnedDifference(a, b, Field::DensityRate), largestOwnedDifference(a, b, Field::Stress),
+          a.nOwned(), a.nHalo};
+}
+
+}  // namespace
+
+// The step table's declared halo reads are what a domain needs: with them brought before each
+// pass, the owned particles advance as in the whole scene (the same pairs summed in another
+// order: rounding, measured at most 1.1e-17 of each field's largest value, positions and
+// densities bit for bit; tolerance 1e-13). A field a pass reads of the halo and does not declare
+// would reach it as it was before the step (unless a pass before it in the step declares it).
+TEST(Halo, TheStepTablesHaloReadsAreWhatADomainNeeds) {
+  const LockstepResult r = lockstep();
+  ASSERT_GT(r.nOwned, 1000);
+  ASSERT_GT(r.nHalo, 200);
+  EXPECT_LE(r.position, 1e-13);
+  EXPECT_LE(r.velocity, 1e-13);
+  EXPECT_LE(r.density, 1e-13);
+  EXPECT_LE(r.acceleration, 1e-13);
+  EXPECT_LE(r.densityRate, 1e-13);
+  EXPECT_LE(r.stress, 1e-13);
+}
+
+// Not vacuous: leave a field out of a pass's exchange, where no pass before it in the step brings
+// it, and the owned particles' fields differ by 1e4 times the tolerance above or more (measured:
+// the stress out of the hydro sweep's, acceleration 8.6e-8; the velocity out of the velocity
+// gradient's, stress 3.5e-3).
+TEST(Halo, AnUndeclaredHaloReadShows) {
+  EXPECT_GT(lockstep("hydro", Field::Stress).acceleration, 1e-9);
+  EXPECT_GT(lockstep("velocity_gradient", Field::VelocityPred).stress, 1e-9);
 }
