@@ -8,6 +8,7 @@ add_library(sph_engine STATIC
   time_step.cpp
   simulation.cpp
   diagnostics.cpp
+  halo_exchange.cpp
 )
 target_include_directories(sph_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_engine PUBLIC sph_kernels Eigen3::Eigen OpenMP::OpenMP_CXX sph_domain PRIVATE fmt::fmt)

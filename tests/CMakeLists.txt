@@ -23,18 +23,25 @@ gtest_discover_tests(test_neighbour_list_scalar DISCOVERY_TIMEOUT 60 TEST_SUFFIX
 # The communicator (tests/mpi/): as a unit test the single process, which calls no MPI; with
 # MPI built in, also the whole executable under mpirun on 2 and 3 ranks (label mpi, a few seconds).
 # As root (CI) mpirun needs --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores.
+# The same for the halo exchange (tests/mpi/test_halo_exchange.cpp): each rank runs the whole dam
+# break and its own domain of it; a second or two a run.
 add_executable(test_communicator mpi/test_communicator.cpp)
 target_link_libraries(test_communicator PRIVATE sph_domain GTest::gtest)
-gtest_discover_tests(test_communicator DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
-if(SPH_MPI)
-  foreach(ranks IN ITEMS 2 3)
-    add_test(NAME mpi_communicator_np${ranks}
-             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
-                     $<TARGET_FILE:test_communicator> --mpi)
-    set_tests_properties(mpi_communicator_np${ranks} PROPERTIES LABELS mpi TIMEOUT 60 PROCESSORS ${ranks}
-                         ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
-  endforeach()
-endif()
+add_executable(test_halo_exchange mpi/test_halo_exchange.cpp)
+target_link_libraries(test_halo_exchange PRIVATE sph_engine GTest::gtest)
+target_compile_definitions(test_halo_exchange PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(name IN ITEMS communicator halo_exchange)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive)
+  if(SPH_MPI)
+    foreach(ranks IN ITEMS 2 3)
+      add_test(NAME mpi_${name}_np${ranks}
+               COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                       $<TARGET_FILE:test_${name}> --mpi)
+      set_tests_properties(mpi_${name}_np${ranks} PROPERTIES LABELS mpi TIMEOUT 60 PROCESSORS ${ranks}
+                           ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1")
+    endforeach()
+  endif()
+endforeach()
 
 # The writer test reads frames back through VTK itself.
 target_link_libraries(test_vtu_writer PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)

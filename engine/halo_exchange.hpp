@@ -1,0 +1,78 @@
+#pragma once
+/// @file halo_exchange.hpp
+/// @brief A domain's halo traffic (issue 20): for each neighbour rank, the owned particles whose
+/// copies it keeps (sent) and the rows of this store's halo that hold its particles (received),
+/// and the exchange of named fields between them through the Communicator. Which fields, and
+/// when, the step table says (StepPass::haloReads; Simulation::setHaloExchange).
+///
+/// And the split of a scene every rank holds whole (the start of a run) into rank r's domain: its
+/// own fluid particles, then its halo, grouped by owner rank, then every wall and dummy particle.
+/// The links are computed alike on every rank from the same scene and cell owners, so that what
+/// r sends to q is, row for row, what q expects from r.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/communicator.hpp"
+#include "engine/decomposition.hpp"
+#include "engine/fields.hpp"
+#include "engine/particle_store.hpp"
+
+namespace sph {
+
+/// One neighbour rank's part of a domain's halo traffic.
+struct HaloLink {
+  int rank = 0;
+  std::vector<Eigen::Index> send;  ///< owned rows whose copies `rank` keeps, in the order it keeps them
+  Eigen::Index haloBegin = 0;      ///< the rows [haloBegin, haloBegin + haloCount) hold `rank`'s particles
+  Eigen::Index haloCount = 0;
+};
+
+/// Brings fields of a store's halo particles up to date from their owners.
+template <int D>
+class HaloExchange {
+ public:
+  HaloExchange(Communicator comm, std::vector<HaloLink> links) : comm_(comm), links_(std::move(links)) {}
+
+  /// Sends each link's `send` rows of `fields` (every component, in the order given) and writes
+  /// what each link's rank sends into its halo rows. Every rank must call it with the same fields
+  /// at the same point (the step table is the same on every rank).
+  void exchange(ParticleStore<D>& s, std::span<const Field> fields);
+
+  const std::vector<HaloLink>& links() const { return links_; }
+  /// Bytes and messages this rank has sent so far (for the cost of the exchange).
+  std::int64_t bytesSent() const { return bytesSent_; }
+  std::int64_t messagesSent() const { return messagesSent_; }
+
+ private:
+  Communicator comm_;
+  std::vector<HaloLink> links_;
+  std::vector<RankBuffer> outgoing_;  ///< reused: no allocation once warm
+  std::vector<int> sources_;
+  std::int64_t bytesSent_ = 0, messagesSent_ = 0;
+};
+
+/// Rank `rank`'s domain of `scene`, and its halo links.
+template <int D>
+struct SceneDomain {
+  ParticleStore<D> store;
+  std::vector<HaloLink> links;
+};
+
+/// Splits `scene` (held whole by every rank) by the owner of each fluid particle's cell:
+/// `cellOfFluid[i]` is fluid particle i's cell in `grid`, `cellOwner` the decomposition's owner of
+/// each cell. Rank `rank` keeps its own fluid particles (in scene order), then as its halo every
+/// other rank's fluid particles in a cell within `layers` cells of one it owns (by owner rank, each
+/// in scene order), then every wall and dummy particle (replicated: walls do not move). Links go
+/// to the ranks haloRanks() gives, so that they match across the ranks (a link may be empty).
+template <int D>
+SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const CellGrid<D>& grid,
+                             std::span<const std::int32_t> cellOwner, std::span<const std::int64_t> cellOfFluid,
+                             int rank, int layers);
+
+extern template class HaloExchange<2>;
+extern template class HaloExchange<3>;
+
+}  // namespace sph

@@ -1,0 +1,135 @@
+// The halo exchange between ranks (engine/halo_exchange.hpp) on the dam break's whole step (the
+// drop's scheme: stress, AV, gravity, energy, walls). Every rank runs the whole scene itself and,
+// beside it, its own domain of it (the RCB split of the scene's cells), whose halo the exchange
+// fills before each pass with the fields the step table declares, from the ranks that own them.
+// After three steps the owned particles must be where the whole scene has them.
+// Registered as a unit test (one rank: the domain is the whole scene, no halo, no MPI) and under
+// `mpirun -np 2` and `-np 3` (label mpi).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <unordered_map>
+
+#include "bench/bench_scenes.hpp"
+#include "engine/communicator.hpp"
+#include "engine/decomposition.hpp"
+#include "engine/halo_exchange.hpp"
+#include "engine/scene_builder.hpp"
+#include "engine/simulation.hpp"
+
+using namespace sph;
+
+namespace {
+
+/// The largest |domain - whole| of field f over the domain's owned particles, relative to the
+/// largest |whole| there.
+double largestOwnedDifference(const ParticleStore<2>& dom, const ParticleStore<2>& whole, Field f) {
+  std::unordered_map<std::int64_t, Eigen::Index> row;
+  for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
+  double diff = 0.0, scale = 0.0;
+  const auto a = dom.columns(f);
+  const auto b = whole.columns(f);
+  for (std::size_t c = 0; c < a.size(); ++c)
+    for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
+      const double w = b[c][row.at(dom.id[static_cast<std::size_t>(i)])];
+      diff = std::max(diff, std::abs(a[c][i] - w));
+      scale = std::max(scale, std::abs(w));
+    }
+  return scale > 0.0 ? diff / scale : diff;
+}
+
+class RankFailurePrinter : public testing::EmptyTestEventListener {
+ public:
+  explicit RankFailurePrinter(int rank) : rank_(rank) {}
+  void OnTestPartResult(const testing::TestPartResult& result) override {
+    if (result.failed())
+      std::fprintf(stderr, "rank %d: %s:%d: %s\n", rank_, result.file_name() ? result.file_name() : "?",
+                   result.line_number(), result.summary());
+  }
+
+ private:
+  int rank_;
+};
+
+}  // namespace
+
+// Tolerance 1e-13 of each field's largest value: the domain sums the same pairs as the whole
+// scene in another order (its halo sits after its own particles), whose rounding the in-process
+// check (tests/unit/test_halo.cpp) measured at 1.1e-17; positions and densities come out bit for
+// bit there.
+TEST(HaloExchange, DomainsAdvanceAsTheWholeScene) {
+  const Communicator comm = Communicator::world();
+  const Settings st = bench::scalingScene(2, 10000);
+  Simulation<2> whole(st, buildScene<2>(st));
+  for (int k = 0; k < 3; ++k) whole.advance(whole.nextStep());  // some flow, stress and rates
+
+  // The split: RCB over cells of edge 2h weighted by the particles they hold; the halo: the
+  // particles within 3 cells (6h) of an owned one's cell, beyond the 4h a wall particle an owned
+  // particle sees reads (the fluid within 2h of itself), with room for the steps' motion.
+  const ParticleStore<2>& scene = whole.store();
+  std::array<double, 2> lo, hi;
+  for (int d = 0; d < 2; ++d) {
+    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
+    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
+  }
+  CellList<2> cells(lo, hi, 2.0 * whole.smoothingLength());
+  cells.build(scene);
+  const CellGrid<2> grid = interiorGrid(cells);
+  const std::vector<double> weights = interiorCellCounts(cells);
+  const auto split = decomposeCells(grid, weights, comm.size());
+  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
+  const std::vector<std::int32_t>& owner = std::get<Decomposition>(split).owner;
+  std::vector<std::int64_t> cellOfFluid;
+  for (Eigen::Index i = 0; i < scene.nFluid; ++i) {
+    const Eigen::Index c = cells.cellOf(scene, i);  // with the grid's padding cell on each side
+    std::int64_t interior = 0, stride = 1, full = c;
+    for (int d = 0; d < 2; ++d) {
+      interior += (full % cells.gridSize()[d] - 1) * stride;
+      full /= cells.gridSize()[d];
+      stride *= grid.cells[d];
+    }
+    cellOfFluid.push_back(interior);
+  }
+  SceneDomain<2> part = domainOfScene<2>(scene, grid, owner, cellOfFluid, comm.rank(), 3);
+  EXPECT_EQ(comm.sum(static_cast<std::int64_t>(part.store.nOwned())), scene.nFluid);
+  if (comm.size() > 1) {
+    EXPECT_GT(part.store.nHalo, 100);
+  }
+
+  HaloExchange<2> halo(comm, part.links);
+  Simulation<2> dom(st, std::move(part.store));
+  dom.setHaloExchange([&](const StepPass& pass, ParticleStore<2>& s) { halo.exchange(s, pass.haloReads); });
+  for (int k = 0; k < 3; ++k) {
+    const double dt = whole.nextStep();  // the same on every rank: each runs the whole scene
+    whole.advance(dt);
+    dom.advance(dt);
+  }
+  for (Field f : {Field::Position, Field::Velocity, Field::Density, Field::Acceleration, Field::DensityRate,
+                  Field::Stress, Field::Energy})
+    EXPECT_LE(largestOwnedDifference(dom.store(), whole.store(), f), 1e-13) << "field " << static_cast<int>(f);
+  if (comm.size() > 1) {
+    EXPECT_GT(halo.bytesSent(), 0);
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  const bool underMpi = argc > 1 && std::strcmp(argv[1], "--mpi") == 0;
+  std::optional<MpiSession> mpi;
+  if (underMpi) mpi.emplace(argc, argv);
+  const Communicator comm = Communicator::world();
+  if (underMpi && !comm.distributed()) {
+    std::fprintf(stderr, "--mpi, but MPI did not start (a build without MPI?)\n");
+    return 1;
+  }
+  if (!comm.isRoot()) {
+    testing::TestEventListeners& listeners = testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+    listeners.Append(new RankFailurePrinter(comm.rank()));
+  }
+  const bool failed = RUN_ALL_TESTS() != 0;
+  return comm.anyOf(failed) ? 1 : 0;
+}
