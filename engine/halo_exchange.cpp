@@ -117,26 +117,31 @@ SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const CellGrid<D>& g
     link.haloCount = static_cast<Eigen::Index>(rows.size()) - link.haloBegin;
     dom.links.push_back(std::move(link));
   }
-  const Eigen::Index nHalo = static_cast<Eigen::Index>(rows.size()) - nOwned;
-  for (Eigen::Index i = scene.wallBegin(); i < scene.size(); ++i) rows.push_back(i);
+  dom.store = storeOfRows<D>(scene, rows, nOwned);
+  return dom;
+}
 
-  ParticleStore<D>& s = dom.store;
-  s.resize(nOwned + nHalo, scene.nWall, scene.nDummy);
-  s.nHalo = nHalo;
+template <int D>
+ParticleStore<D> storeOfRows(const ParticleStore<D>& from, std::span<const Eigen::Index> fluidRows, Eigen::Index nOwned) {
+  std::vector<Eigen::Index> rows(fluidRows.begin(), fluidRows.end());
+  for (Eigen::Index i = from.wallBegin(); i < from.size(); ++i) rows.push_back(i);
+  ParticleStore<D> s;
+  s.resize(static_cast<Eigen::Index>(fluidRows.size()), from.nWall, from.nDummy);
+  s.nHalo = static_cast<Eigen::Index>(fluidRows.size()) - nOwned;
   for (const FieldInfo& f : kFields) {
-    if (!scene.isActive(f.field)) continue;
+    if (!from.isActive(f.field)) continue;
     if (!s.isActive(f.field)) s.activate(f.field);
-    const auto src = scene.columns(f.field);
+    const auto src = from.columns(f.field);
     const auto dst = s.columns(f.field);
     for (std::size_t c = 0; c < src.size(); ++c)
       for (std::size_t k = 0; k < rows.size(); ++k) dst[c][static_cast<Eigen::Index>(k)] = src[c][rows[k]];
   }
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    s.kind[k] = scene.kind[static_cast<std::size_t>(rows[k])];
-    s.id[k] = scene.id[static_cast<std::size_t>(rows[k])];
+    s.kind[k] = from.kind[static_cast<std::size_t>(rows[k])];
+    s.id[k] = from.id[static_cast<std::size_t>(rows[k])];
   }
-  s.nearestWall = scene.nearestWall;  // relative to wallBegin(): the same walls in the same order
-  return dom;
+  s.nearestWall = from.nearestWall;  // relative to wallBegin(): the same walls in the same order
+  return s;
 }
 
 template class HaloExchange<2>;
@@ -145,5 +150,7 @@ template SceneDomain<2> domainOfScene<2>(const ParticleStore<2>&, const CellGrid
                                          std::span<const std::int64_t>, int, int);
 template SceneDomain<3> domainOfScene<3>(const ParticleStore<3>&, const CellGrid<3>&, std::span<const std::int32_t>,
                                          std::span<const std::int64_t>, int, int);
+template ParticleStore<2> storeOfRows<2>(const ParticleStore<2>&, std::span<const Eigen::Index>, Eigen::Index);
+template ParticleStore<3> storeOfRows<3>(const ParticleStore<3>&, std::span<const Eigen::Index>, Eigen::Index);
 
 }  // namespace sph

@@ -54,6 +54,12 @@ class HaloExchange {
   std::int64_t bytesSent_ = 0, messagesSent_ = 0;
 };
 
+/// A store of `from`'s fluid particles `fluidRows` (the first `nOwned` of them owned, the rest
+/// the halo), then every wall and dummy particle of `from` in order, with every active field,
+/// kind and id copied.
+template <int D>
+ParticleStore<D> storeOfRows(const ParticleStore<D>& from, std::span<const Eigen::Index> fluidRows, Eigen::Index nOwned);
+
 /// Rank `rank`'s domain of `scene`, and its halo links.
 template <int D>
 struct SceneDomain {

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "engine/communicator.hpp"
+#include "tests/support/mpi_main.hpp"
 
 using namespace sph;
 
@@ -36,20 +37,6 @@ std::vector<int> ringOf(const Communicator& comm) {
   const std::set<int> ring{(comm.rank() + 1) % comm.size(), (comm.rank() + comm.size() - 1) % comm.size()};
   return {ring.begin(), ring.end()};
 }
-
-/// Prints a failed assertion with the rank that saw it (the other ranks print nothing else).
-class RankFailurePrinter : public testing::EmptyTestEventListener {
- public:
-  explicit RankFailurePrinter(int rank) : rank_(rank) {}
-  void OnTestPartResult(const testing::TestPartResult& result) override {
-    if (result.failed())
-      std::fprintf(stderr, "rank %d: %s:%d: %s\n", rank_, result.file_name() ? result.file_name() : "?",
-                   result.line_number(), result.summary());
-  }
-
- private:
-  int rank_;
-};
 
 }  // namespace
 
@@ -158,24 +145,4 @@ TEST(Communicator, ExchangeWithItselfLargeBuffersAndNoNeighbours) {
   EXPECT_THROW(comm.exchange({}, std::vector<int>{comm.size()}), std::invalid_argument);
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  // --mpi: started by mpirun; without it this is the single process and MPI is never started.
-  const bool underMpi = argc > 1 && std::strcmp(argv[1], "--mpi") == 0;
-  std::optional<MpiSession> mpi;
-  if (underMpi) mpi.emplace(argc, argv);
-  const Communicator comm = Communicator::world();
-  if (underMpi && !comm.distributed()) {
-    std::fprintf(stderr, "--mpi, but MPI did not start (a build without MPI?)\n");
-    return 1;
-  }
-  if (!comm.isRoot()) {
-    testing::TestEventListeners& listeners = testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-    listeners.Append(new RankFailurePrinter(comm.rank()));
-  }
-  const bool failed = RUN_ALL_TESTS() != 0;
-  // Every rank exits with the same code, so mpirun's and ctest's verdict does not depend on
-  // which rank failed.
-  return comm.anyOf(failed) ? 1 : 0;
-}
+int main(int argc, char** argv) { return testing_mpi::runOnEveryRank(argc, argv); }

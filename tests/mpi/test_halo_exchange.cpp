@@ -7,54 +7,17 @@
 // `mpirun -np 2` and `-np 3` (label mpi).
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <optional>
-#include <unordered_map>
-
 #include "bench/bench_scenes.hpp"
 #include "engine/communicator.hpp"
 #include "engine/decomposition.hpp"
 #include "engine/halo_exchange.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
+#include "tests/support/halo_compare.hpp"
+#include "tests/support/mpi_main.hpp"
 
 using namespace sph;
-
-namespace {
-
-/// The largest |domain - whole| of field f over the domain's owned particles, relative to the
-/// largest |whole| there.
-double largestOwnedDifference(const ParticleStore<2>& dom, const ParticleStore<2>& whole, Field f) {
-  std::unordered_map<std::int64_t, Eigen::Index> row;
-  for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
-  double diff = 0.0, scale = 0.0;
-  const auto a = dom.columns(f);
-  const auto b = whole.columns(f);
-  for (std::size_t c = 0; c < a.size(); ++c)
-    for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
-      const double w = b[c][row.at(dom.id[static_cast<std::size_t>(i)])];
-      diff = std::max(diff, std::abs(a[c][i] - w));
-      scale = std::max(scale, std::abs(w));
-    }
-  return scale > 0.0 ? diff / scale : diff;
-}
-
-class RankFailurePrinter : public testing::EmptyTestEventListener {
- public:
-  explicit RankFailurePrinter(int rank) : rank_(rank) {}
-  void OnTestPartResult(const testing::TestPartResult& result) override {
-    if (result.failed())
-      std::fprintf(stderr, "rank %d: %s:%d: %s\n", rank_, result.file_name() ? result.file_name() : "?",
-                   result.line_number(), result.summary());
-  }
-
- private:
-  int rank_;
-};
-
-}  // namespace
+using testing_halo::largestOwnedDifference;
 
 // Tolerance 1e-13 of each field's largest value: the domain sums the same pairs as the whole
 // scene in another order (its halo sits after its own particles), whose rounding the in-process
@@ -115,21 +78,4 @@ TEST(HaloExchange, DomainsAdvanceAsTheWholeScene) {
   }
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  const bool underMpi = argc > 1 && std::strcmp(argv[1], "--mpi") == 0;
-  std::optional<MpiSession> mpi;
-  if (underMpi) mpi.emplace(argc, argv);
-  const Communicator comm = Communicator::world();
-  if (underMpi && !comm.distributed()) {
-    std::fprintf(stderr, "--mpi, but MPI did not start (a build without MPI?)\n");
-    return 1;
-  }
-  if (!comm.isRoot()) {
-    testing::TestEventListeners& listeners = testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-    listeners.Append(new RankFailurePrinter(comm.rank()));
-  }
-  const bool failed = RUN_ALL_TESTS() != 0;
-  return comm.anyOf(failed) ? 1 : 0;
-}
+int main(int argc, char** argv) { return testing_mpi::runOnEveryRank(argc, argv); }

@@ -15,15 +15,19 @@
 #include "bench/bench_scenes.hpp"
 #include "engine/passes/hydro.hpp"
 #include "engine/scene_builder.hpp"
+#include "engine/halo_exchange.hpp"
 #include "engine/simulation.hpp"
+#include "tests/support/halo_compare.hpp"
 
 using namespace sph;
 using namespace sph::bench;
+using testing_halo::largestOwnedDifference;
+using testing_halo::rowsById;
 
 namespace {
 
 /// A store of `from`'s particles: the fluid ones `owned` says, then the fluid ones `halo` says
-/// (as the halo), then every wall and dummy particle; every active field copied.
+/// (as the halo), then every wall and dummy particle.
 template <int D, class Owned, class Halo>
 ParticleStore<D> domainOf(const ParticleStore<D>& from, const Owned& owned, const Halo& halo) {
   std::vector<Eigen::Index> rows;
@@ -32,26 +36,7 @@ ParticleStore<D> domainOf(const ParticleStore<D>& from, const Owned& owned, cons
   const auto nOwned = static_cast<Eigen::Index>(rows.size());
   for (Eigen::Index i = 0; i < from.nFluid; ++i)
     if (!owned(i) && halo(i)) rows.push_back(i);
-  const Eigen::Index nHalo = static_cast<Eigen::Index>(rows.size()) - nOwned;
-  for (Eigen::Index i = from.wallBegin(); i < from.size(); ++i) rows.push_back(i);
-
-  ParticleStore<D> s;
-  s.resize(nOwned + nHalo, from.nWall, from.nDummy);
-  s.nHalo = nHalo;
-  for (const FieldInfo& f : kFields) {
-    if (!from.isActive(f.field)) continue;
-    if (!s.isActive(f.field)) s.activate(f.field);
-    const auto src = from.columns(f.field);
-    const auto dst = s.columns(f.field);
-    for (std::size_t c = 0; c < src.size(); ++c)
-      for (std::size_t k = 0; k < rows.size(); ++k) dst[c][static_cast<Eigen::Index>(k)] = src[c][rows[k]];
-  }
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    s.kind[k] = from.kind[static_cast<std::size_t>(rows[k])];
-    s.id[k] = from.id[static_cast<std::size_t>(rows[k])];
-  }
-  s.nearestWall = from.nearestWall;  // relative to wallBegin(): the same walls in the same order
-  return s;
+  return storeOfRows<D>(from, rows, nOwned);
 }
 
 /// The drop's sweeps (velocity gradient, then hydro with stress, AV, gravity and energy) on `s`,
@@ -84,8 +69,7 @@ struct Rates {
 /// Each rate and the stress of the owned rows of `dom` against the same particles (by id) of `whole`.
 template <int D>
 std::vector<Rates> compareOwned(const ParticleStore<D>& dom, const ParticleStore<D>& whole) {
-  std::unordered_map<std::int64_t, Eigen::Index> row;
-  for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
+  const auto row = rowsById(whole);
   std::vector<Rates> r(D + 2 + ParticleStore<D>::kStressComponents);
   for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
     const Eigen::Index w = row.at(dom.id[static_cast<std::size_t>(i)]);
@@ -146,8 +130,7 @@ TEST(Halo, OwnedParticlesGetTheWholeScenesRatesWithAHalo) {
   ASSERT_GT(dom.nHalo, 100);
   // The exchange: the halo's stress from its own domain (here the whole scene's sweep).
   sweeps(sc, dom, [&](ParticleStore<2>& s) {
-    std::unordered_map<std::int64_t, Eigen::Index> row;
-    for (Eigen::Index i = 0; i < whole.nFluid; ++i) row[whole.id[static_cast<std::size_t>(i)]] = i;
+    const auto row = rowsById(whole);
     for (Eigen::Index i = s.nOwned(); i < s.nFluid; ++i)
       for (int c = 0; c < 3; ++c) s.tau()[c][i] = whole.tau()[c][row.at(s.id[static_cast<std::size_t>(i)])];
   });
@@ -170,31 +153,6 @@ TEST(Halo, OwnedParticlesGetTheWholeScenesRatesWithAHalo) {
 }
 
 namespace {
-
-/// A particle's row in `s` by id (fluid particles).
-template <int D>
-std::unordered_map<std::int64_t, Eigen::Index> rowsById(const ParticleStore<D>& s) {
-  std::unordered_map<std::int64_t, Eigen::Index> row;
-  for (Eigen::Index i = 0; i < s.nFluid; ++i) row[s.id[static_cast<std::size_t>(i)]] = i;
-  return row;
-}
-
-/// The largest |a - b| over `dom`'s owned rows against the same particles of `whole`, relative
-/// to the largest |b|, for each component of field f.
-template <int D>
-double largestOwnedDifference(const ParticleStore<D>& dom, const ParticleStore<D>& whole, Field f) {
-  const auto row = rowsById(whole);
-  double diff = 0.0, scale = 0.0;
-  const auto a = dom.columns(f);
-  const auto b = whole.columns(f);
-  for (std::size_t c = 0; c < a.size(); ++c)
-    for (Eigen::Index i = 0; i < dom.nOwned(); ++i) {
-      const double w = b[c][row.at(dom.id[static_cast<std::size_t>(i)])];
-      diff = std::max(diff, std::abs(a[c][i] - w));
-      scale = std::max(scale, std::abs(w));
-    }
-  return scale > 0.0 ? diff / scale : diff;
-}
 
 /// Three steps of the dam break (the drop's scheme: stress, AV, gravity, energy, walls) on the
 /// whole scene and on half of it with a halo. The halo exchange brings, before each pass that
