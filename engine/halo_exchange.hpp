@@ -11,6 +11,7 @@
 /// r sends to q is, row for row, what q expects from r.
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -78,7 +79,56 @@ SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const CellGrid<D>& g
                              std::span<const std::int32_t> cellOwner, std::span<const std::int64_t> cellOfFluid,
                              int rank, int layers);
 
+/// The cell grid every rank shares and the owner of each of its cells: where a particle
+/// belongs, and which ranks keep a copy of it (those owning a cell within `layers` cells of its
+/// own). Built alike on every rank.
+template <int D>
+class DomainMap {
+ public:
+  /// `lo_m`: the grid's lower corner; `edge_m`: its cells' edge; `owner`: per cell of `grid`.
+  DomainMap(const std::array<double, D>& lo_m, double edge_m, const CellGrid<D>& grid,
+            std::vector<std::int32_t> owner, int layers);
+  /// The cell of particle i of `s` (a position outside the grid counts in the nearest cell).
+  std::int64_t cellOf(const ParticleStore<D>& s, Eigen::Index i) const;
+  int ownerOf(std::int64_t cell) const { return owner_[static_cast<std::size_t>(cell)]; }
+  /// Whether rank r owns a cell within `layers` cells of `cell` (so keeps a copy of its particles).
+  bool nearRank(std::int64_t cell, int r) const;
+  /// The ranks other than `rank` that own a cell within `layers` cells of one `rank` owns.
+  const std::vector<int>& neighbourRanks(int rank) const { return neighbours_[static_cast<std::size_t>(rank)]; }
+  const CellGrid<D>& grid() const { return grid_; }
+  std::span<const std::int32_t> owner() const { return owner_; }
+  int layers() const { return layers_; }
+
+ private:
+  std::array<double, D> lo_m_;
+  double edge_m_;
+  CellGrid<D> grid_;
+  std::vector<std::int32_t> owner_;
+  int layers_;
+  std::vector<std::vector<std::int32_t>> near_;  ///< per cell, the owners within `layers`, ascending
+  std::vector<std::vector<int>> neighbours_;     ///< per rank
+};
+
+/// What a redistribution moved.
+struct Redistribution {
+  std::int64_t migrated = 0;  ///< owned particles this rank sent to another
+  std::int64_t bytesSent = 0;
+};
+
+/// A new domain for this rank from its current one (owned particles, halo, walls): every owned
+/// particle whose cell another rank owns migrates there with all its fields and its id; the ranks'
+/// own particles are then those staying (in order) and those arriving (by source rank, in the
+/// sender's order); the new halo is every other rank's owned particles in a cell within the
+/// map's layers of one this rank owns, with every field (links as domainOfScene's). A particle
+/// may only migrate to a neighbour rank (std::runtime_error otherwise). Every rank must call it
+/// at the same step.
+template <int D>
+SceneDomain<D> redistribute(const ParticleStore<D>& s, const DomainMap<D>& map, const Communicator& comm,
+                            Redistribution* moved = nullptr);
+
 extern template class HaloExchange<2>;
 extern template class HaloExchange<3>;
+extern template class DomainMap<2>;
+extern template class DomainMap<3>;
 
 }  // namespace sph

@@ -322,7 +322,9 @@ template <int D>
 void Simulation<D>::rebuildCells() {
   // Keep fluid particles in cell order so neighbours are near in memory; the order comes from
   // the previous build, which is still nearly right after a few steps.
-  if (steps_ > 0 && steps_ % kReorderInterval == 0) {
+  // Not with a halo: its exchange names owned rows, which a permutation would move under it (a
+  // distributed run's redistribution renews both).
+  if (steps_ > 0 && steps_ % kReorderInterval == 0 && store_.nHalo == 0) {
     std::vector<Eigen::Index> order;
     order.reserve(static_cast<std::size_t>(store_.nOwned()));
     const ParticleRange owned = store_.owned();

@@ -7,6 +7,9 @@
 // `mpirun -np 2` and `-np 3` (label mpi).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <optional>
+
 #include "bench/bench_scenes.hpp"
 #include "engine/communicator.hpp"
 #include "engine/decomposition.hpp"
@@ -76,6 +79,62 @@ TEST(HaloExchange, DomainsAdvanceAsTheWholeScene) {
   if (comm.size() > 1) {
     EXPECT_GT(halo.bytesSent(), 0);
   }
+}
+
+// A longer run: 300 steps, the domains rebuilt every 10 (redistribute: particles that crossed into
+// another rank's cells migrate there with every field, and the halo is taken anew). Tolerance
+// 1e-10 of each field's largest value (the allowance for N ranks against one process):
+// the rounding differences of the other sum order grow over the steps.
+TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
+  const Communicator comm = Communicator::world();
+  Settings st = bench::scalingScene(2, 10000);
+  // Thrown down and sideways at 0.5 m/s: a few spacings over the run, so that particles cross
+  // between the ranks' cells (the shear and gravity alone move them 0.2 dx in 300 steps).
+  st.fluids[0].velocity_ms = {0.5, -0.5, 0.0};
+  Simulation<2> whole(st, buildScene<2>(st));
+  const ParticleStore<2>& scene = whole.store();
+  std::array<double, 2> lo, hi;
+  for (int d = 0; d < 2; ++d) {
+    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
+    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
+  }
+  const double edge_m = 2.0 * whole.smoothingLength();
+  CellList<2> cells(lo, hi, edge_m);
+  cells.build(scene);
+  const CellGrid<2> grid = interiorGrid(cells);
+  const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
+  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
+  const DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, 3);
+  std::vector<std::int64_t> cellOfFluid;
+  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
+  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), map.layers());
+
+  std::optional<HaloExchange<2>> halo;
+  halo.emplace(comm, part.links);
+  Simulation<2> dom(st, std::move(part.store));
+  dom.setHaloExchange([&](const StepPass& pass, ParticleStore<2>& s) { halo->exchange(s, pass.haloReads); });
+  std::int64_t migrated = 0;
+  for (int k = 1; k <= 300; ++k) {
+    const double dt = whole.nextStep();
+    whole.advance(dt);
+    dom.advance(dt);
+    if (k % 10 == 0) {
+      Redistribution moved;
+      SceneDomain<2> next = redistribute(dom.store(), map, comm, &moved);
+      migrated += moved.migrated;
+      halo.emplace(comm, next.links);
+      dom.restore(std::move(next.store), dom.time(), dom.steps());
+    }
+  }
+  EXPECT_EQ(comm.sum(static_cast<std::int64_t>(dom.store().nOwned())), whole.store().nFluid);
+  const std::int64_t migratedAll = comm.sum(migrated);
+  if (comm.size() > 1) {
+    EXPECT_GT(migratedAll, 0);  // not vacuous: particles did cross between ranks
+  }
+  for (Field f : {Field::Position, Field::Velocity, Field::Density, Field::Acceleration, Field::DensityRate,
+                  Field::Stress, Field::Energy})
+    EXPECT_LE(largestOwnedDifference(dom.store(), whole.store(), f), 1e-10) << "field " << static_cast<int>(f);
+  if (comm.isRoot()) std::printf("migrated %lld particles over 300 steps\n", static_cast<long long>(migratedAll));
 }
 
 int main(int argc, char** argv) { return testing_mpi::runOnEveryRank(argc, argv); }
