@@ -2,8 +2,8 @@
 /// @file reduction.hpp
 /// @brief reduceOver: every reduction over a range of particles (the time step's v_max and a_max,
 /// shifting's U_max, the neighbour list's largest displacement, the diagnostics) goes through
-/// this one helper, so that a distributed run can make them global across domains in one place
-/// (each rank's accumulator merged, then shared).
+/// this one helper, and reduceGlobal makes one global across the ranks of a distributed run
+/// (each rank's accumulator, then merged over the ranks: so far the time step's and the skin's).
 ///
 /// An accumulator is a value with add(i) (take particle i), merge(other) (take another part's
 /// result) and `static constexpr bool kOrderIndependent`. An order-independent one (maxima,
@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/communicator.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particle_store.hpp"
 
@@ -34,6 +35,7 @@ struct LargestNorm2 {
     value = std::max(value, n2);
   }
   void merge(const LargestNorm2& o) { value = std::max(value, o.value); }
+  void across(const Communicator& comm) { value = comm.max(value); }
 };
 
 /// The largest squared distance a fluid particle has moved from `from`, the minimum image along a
@@ -55,6 +57,7 @@ struct LargestDisplacement2 {
     value = std::max(value, n2);
   }
   void merge(const LargestDisplacement2& o) { value = std::max(value, o.value); }
+  void across(const Communicator& comm) { value = comm.max(value); }
 };
 
 template <class Acc>
@@ -73,6 +76,16 @@ Acc reduceOver(ParticleRange range, Acc acc) {
     }
   }
   for (Eigen::Index i = range.begin; i < range.end; ++i) acc.add(i);
+  return acc;
+}
+
+/// reduceOver on this rank's particles, then merged over the ranks of `comm` (acc.across(comm)):
+/// the value over every rank's particles, the same on every rank. A collective: every rank calls
+/// it at the same point. On the single process, reduceOver's value.
+template <class Acc>
+Acc reduceGlobal(const Communicator& comm, ParticleRange range, Acc acc) {
+  acc = reduceOver(range, acc);
+  acc.across(comm);
   return acc;
 }
 

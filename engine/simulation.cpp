@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <type_traits>
 #include <variant>
@@ -348,14 +349,19 @@ void Simulation<D>::updateNeighbours() {
     ++neighbourBuilds_;
     return;
   }
-  if (!listStale_) {
+  // With several ranks the largest displacement is every rank's (a halo particle moves on its
+  // owner): a rank whose own list is stale counts as infinitely far, so that every rank takes
+  // part in the reduction and rebuilds alike.
+  if (!listStale_ || comm_.size() > 1) {
     std::array<double, D> period{};
     for (int d = 0; d < D; ++d)
       if (settings_.domain.periodic[d]) period[d] = settings_.domain.max[d] - settings_.domain.min[d];
-    const double moved2 =
-        reduceOver(store_.owned(), LargestDisplacement2<D>{store_.x(), listPositions_, period}).value;
+    LargestDisplacement2<D> moved{store_.x(), listPositions_, period};
+    if (listStale_) moved.value = std::numeric_limits<double>::infinity();
+    else moved = reduceOver(store_.owned(), moved);
+    moved.across(comm_);
     const double halfSkin_m = 0.5 * settings_.numerics.neighbourSkin_dx * settings_.numerics.spacing_m;
-    if (moved2 <= halfSkin_m * halfSkin_m) return;
+    if (moved.value <= halfSkin_m * halfSkin_m) return;
   }
   buildSkinnedNeighbours();
 }

@@ -109,7 +109,7 @@ class Simulation {
   const WallActivity<D>& wallActivity() const { return wallActivity_; }
 
   /// Stability limits of the current state.
-  StepLimits limits() const { return stepLimits(store_, settings_); }
+  StepLimits limits() const { return stepLimits(store_, settings_, comm_); }
   /// The step the next advance() will take: the fixed one, or safety x the current limit.
   double nextStep() const;
 
@@ -117,6 +117,10 @@ class Simulation {
   /// store: a halo exchange. Unset (a single process), nothing is called.
   using HaloExchange = std::function<void(const StepPass& pass, ParticleStore<D>& store)>;
   void setHaloExchange(HaloExchange exchange) { haloExchange_ = std::move(exchange); }
+  /// The ranks this simulation is one domain of: the time step's limits and the skinned list's
+  /// largest displacement are then taken over all of them (collectives: every rank must call
+  /// nextStep(), limits() and advance() alike). The single process by default.
+  void setCommunicator(const Communicator& comm) { comm_ = comm; }
 
   /// Advance one step of `dt` seconds. Fluid particles that leave the domain are dropped
   /// (their ids returned) or, under ExitPolicy::Error, a DomainExitError is thrown after the
@@ -193,6 +197,7 @@ class Simulation {
   WallActivity<D> wallActivity_;
   std::vector<StepPass> step_;
   HaloExchange haloExchange_;  ///< empty in a single process
+  Communicator comm_;          ///< the single process unless setCommunicator
   std::vector<std::int64_t> dropped_;  ///< ids of the fluid particles the current step dropped
 
   double time_s_ = 0.0;

@@ -78,10 +78,10 @@ std::string bindingRule(const StepLimits& lim, const Settings& st) {
 }
 
 template <int D>
-StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
+StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings, const Communicator& comm) {
   const double h = smoothingLength_m(settings);
-  const double v2max = reduceOver(s.owned(), LargestNorm2<D>{s.v()}).value;
-  const double a2max = reduceOver(s.owned(), LargestNorm2<D>{s.dvdt()}).value;
+  const double v2max = reduceGlobal(comm, s.owned(), LargestNorm2<D>{s.v()}).value;
+  const double a2max = reduceGlobal(comm, s.owned(), LargestNorm2<D>{s.dvdt()}).value;
   StepLimits lim;
   lim.cfl_s = kCflCoefficient * h / (settings.physics.soundSpeed_ms + std::sqrt(v2max));
   const double nu = settings.physics.viscosity_Pas / settings.physics.density_kgm3;
@@ -97,7 +97,7 @@ StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings) {
   return lim;
 }
 
-template StepLimits stepLimits<2>(const ParticleStore<2>&, const Settings&);
-template StepLimits stepLimits<3>(const ParticleStore<3>&, const Settings&);
+template StepLimits stepLimits<2>(const ParticleStore<2>&, const Settings&, const Communicator&);
+template StepLimits stepLimits<3>(const ParticleStore<3>&, const Settings&, const Communicator&);
 
 }  // namespace sph

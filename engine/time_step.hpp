@@ -14,6 +14,7 @@
 #include <limits>
 #include <string>
 
+#include "engine/communicator.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
 
@@ -45,6 +46,6 @@ std::string bindingRule(const StepLimits& lim, const Settings& settings);
 
 /// Limits for the current fluid state (v_max from v, a_max from dvdt).
 template <int D>
-StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings);
+StepLimits stepLimits(const ParticleStore<D>& s, const Settings& settings, const Communicator& comm = {});
 
 }  // namespace sph

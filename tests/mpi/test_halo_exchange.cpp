@@ -7,6 +7,7 @@
 // `mpirun -np 2` and `-np 3` (label mpi).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -82,7 +83,8 @@ TEST(HaloExchange, DomainsAdvanceAsTheWholeScene) {
 }
 
 // A longer run: 300 steps, the domains rebuilt every 10 (redistribute: particles that crossed into
-// another rank's cells migrate there with every field, and the halo is taken anew). Tolerance
+// another rank's cells migrate there with every field, and the halo is taken anew), each domain's
+// time step and neighbour-list rebuilds decided over all the ranks (setCommunicator). Tolerance
 // 1e-10 of each field's largest value (the allowance for N ranks against one process):
 // the rounding differences of the other sum order grow over the steps.
 TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
@@ -113,10 +115,15 @@ TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
   halo.emplace(comm, part.links);
   Simulation<2> dom(st, std::move(part.store));
   dom.setHaloExchange([&](const StepPass& pass, ParticleStore<2>& s) { halo->exchange(s, pass.haloReads); });
+  dom.setCommunicator(comm);  // the time step and the skin's displacement over every rank
   std::int64_t migrated = 0;
   for (int k = 1; k <= 300; ++k) {
-    const double dt = whole.nextStep();
-    whole.advance(dt);
+    // Every rank's domain takes the same step, the whole scene's to rounding: its limits are
+    // maxima over all the ranks' particles, whose accelerations are the whole scene's to 1e-13.
+    const double dt = dom.nextStep(), wholeDt = whole.nextStep();
+    ASSERT_EQ(comm.min(dt), comm.max(dt)) << "step " << k;
+    ASSERT_LE(std::abs(dt - wholeDt), 1e-12 * wholeDt) << "step " << k;
+    whole.advance(wholeDt);
     dom.advance(dt);
     if (k % 10 == 0) {
       Redistribution moved;
