@@ -231,6 +231,7 @@ SceneDomain<D> redistribute(const ParticleStore<D>& s, const DomainMap<D>& map, 
   // Migration: the owned particles whose cell a neighbour rank owns, with every field and id.
   std::vector<Eigen::Index> stay;
   std::vector<std::vector<Eigen::Index>> leave(neighbours.size());
+  std::string tooFar;  // the first particle that moved beyond the neighbour ranks' cells
   for (Eigen::Index i = 0; i < s.nOwned(); ++i) {
     const int to = map.ownerOf(map.cellOf(s, i));
     if (to == rank) {
@@ -238,12 +239,18 @@ SceneDomain<D> redistribute(const ParticleStore<D>& s, const DomainMap<D>& map, 
       continue;
     }
     const auto at = std::find(neighbours.begin(), neighbours.end(), to);
-    if (at == neighbours.end())
-      throw std::runtime_error("redistribute: particle id " + std::to_string(s.id[static_cast<std::size_t>(i)]) +
-                               " moved into rank " + std::to_string(to) + "'s cells, which are not next to rank " +
-                               std::to_string(rank) + "'s");
+    if (at == neighbours.end()) {
+      if (tooFar.empty())
+        tooFar = "redistribute: particle id " + std::to_string(s.id[static_cast<std::size_t>(i)]) + " on rank " +
+                 std::to_string(rank) + " moved into rank " + std::to_string(to) + "'s cells, which are not next to its own";
+      continue;
+    }
     leave[static_cast<std::size_t>(at - neighbours.begin())].push_back(i);
   }
+  // Every rank stops, not only the one that found it (the others would wait in the exchange).
+  if (comm.anyOf(!tooFar.empty()))
+    throw std::runtime_error(tooFar.empty() ? "redistribute: a particle on another rank moved beyond that rank's neighbours"
+                                            : tooFar);
   std::vector<RankBuffer> out(neighbours.size());
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     out[k].rank = neighbours[k];

@@ -120,8 +120,9 @@ struct Redistribution {
 /// own particles are then those staying (in order) and those arriving (by source rank, in the
 /// sender's order); the new halo is every other rank's owned particles in a cell within the
 /// map's layers of one this rank owns, with every field (links as domainOfScene's). A particle
-/// may only migrate to a neighbour rank (std::runtime_error otherwise). Every rank must call it
-/// at the same step.
+/// may only migrate to a neighbour rank: otherwise every rank throws std::runtime_error (the one
+/// that found it naming the particle), none is left waiting. Every rank must call it at the same
+/// step.
 template <int D>
 SceneDomain<D> redistribute(const ParticleStore<D>& s, const DomainMap<D>& map, const Communicator& comm,
                             Redistribution* moved = nullptr);

@@ -42,6 +42,15 @@ foreach(name IN ITEMS communicator halo_exchange)
     endforeach()
   endif()
 endforeach()
+# A particle moved beyond its rank's neighbours needs a rank that is not next to rank 0: 4 ranks.
+if(SPH_MPI)
+  add_test(NAME mpi_halo_exchange_too_far_np4
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 4
+                   $<TARGET_FILE:test_halo_exchange> --mpi --gtest_filter=*TooFar*)
+  set_tests_properties(mpi_halo_exchange_too_far_np4 PROPERTIES LABELS mpi TIMEOUT 60 PROCESSORS 2
+                       ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMP_NUM_THREADS=1"
+                       SKIP_REGULAR_EXPRESSION "SKIPPED \\]")
+endif()
 
 # The writer test reads frames back through VTK itself.
 target_link_libraries(test_vtu_writer PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)

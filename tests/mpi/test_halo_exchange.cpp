@@ -7,9 +7,11 @@
 // `mpirun -np 2` and `-np 3` (label mpi).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 
 #include "bench/bench_scenes.hpp"
 #include "engine/communicator.hpp"
@@ -142,6 +144,53 @@ TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
                   Field::Stress, Field::Energy})
     EXPECT_LE(largestOwnedDifference(dom.store(), whole.store(), f), 1e-10) << "field " << static_cast<int>(f);
   if (comm.isRoot()) std::printf("migrated %lld particles over 300 steps\n", static_cast<long long>(migratedAll));
+}
+
+// A particle that jumps beyond its rank's neighbours (here: moved into the cells of a rank that is
+// not next to its own) stops every rank with an error, the finding rank's naming it; none is left
+// waiting in the exchange. Needs a rank that is not next to rank 0: three ranks or more.
+TEST(HaloExchange, AParticleMovedTooFarStopsEveryRank) {
+  const Communicator comm = Communicator::world();
+  const Settings st = bench::scalingScene(2, 10000);
+  const ParticleStore<2> scene = buildScene<2>(st);
+  std::array<double, 2> lo, hi;
+  for (int d = 0; d < 2; ++d) {
+    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
+    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
+  }
+  const double edge_m = 2.0 * st.numerics.smoothingRatio * st.numerics.spacing_m;
+  CellList<2> cells(lo, hi, edge_m);
+  cells.build(scene);
+  const CellGrid<2> grid = interiorGrid(cells);
+  const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
+  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
+  const DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, 1);
+  int far = -1;  // a rank not next to rank 0
+  for (int r = 1; r < comm.size() && far < 0; ++r) {
+    const auto& n = map.neighbourRanks(0);
+    if (std::find(n.begin(), n.end(), r) == n.end()) far = r;
+  }
+  if (far < 0) GTEST_SKIP() << "every rank is next to rank 0 (" << comm.size() << " ranks)";
+  std::vector<std::int64_t> cellOfFluid;
+  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
+  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), map.layers());
+  if (comm.rank() == 0) {
+    // Particle 0 of rank 0 onto the centre of one of rank `far`'s cells.
+    std::int64_t target = 0;
+    while (map.ownerOf(target) != far) ++target;
+    for (int d = 0, rest = static_cast<int>(target); d < 2; ++d) {
+      part.store.x()[d][0] = lo[d] + (static_cast<double>(rest % grid.cells[d]) + 0.5) * edge_m;
+      rest /= static_cast<int>(grid.cells[d]);
+    }
+  }
+  try {
+    redistribute(part.store, map, comm);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (comm.rank() == 0) EXPECT_NE(what.find("moved into rank " + std::to_string(far)), std::string::npos) << what;
+    else EXPECT_NE(what.find("on another rank"), std::string::npos) << what;
+  }
 }
 
 int main(int argc, char** argv) { return testing_mpi::runOnEveryRank(argc, argv); }
