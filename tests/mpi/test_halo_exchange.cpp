@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "bench/bench_scenes.hpp"
 #include "engine/communicator.hpp"
@@ -24,6 +26,36 @@
 
 using namespace sph;
 using testing_halo::largestOwnedDifference;
+
+namespace {
+
+/// The RCB split of `scene` over the ranks of `comm` (cells of edge `edge_m`, weighted by the
+/// particles they hold), with a halo of `layers` cells: the map every rank shares and this rank's
+/// domain.
+struct Split {
+  std::array<double, 2> lo;
+  DomainMap<2> map;
+  SceneDomain<2> part;
+};
+Split splitScene(const Settings& st, const ParticleStore<2>& scene, double edge_m, const Communicator& comm, int layers) {
+  std::array<double, 2> lo, hi;
+  for (int d = 0; d < 2; ++d) {
+    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
+    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
+  }
+  CellList<2> cells(lo, hi, edge_m);
+  cells.build(scene);
+  const CellGrid<2> grid = interiorGrid(cells);
+  const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
+  if (const auto* error = std::get_if<DecompositionError>(&split)) throw std::runtime_error(error->message);
+  DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, layers);
+  std::vector<std::int64_t> cellOfFluid;
+  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
+  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), layers);
+  return {lo, std::move(map), std::move(part)};
+}
+
+}  // namespace
 
 // Tolerance 1e-13 of each field's largest value: the domain sums the same pairs as the whole
 // scene in another order (its halo sits after its own particles), whose rounding the in-process
@@ -39,30 +71,7 @@ TEST(HaloExchange, DomainsAdvanceAsTheWholeScene) {
   // particles within 3 cells (6h) of an owned one's cell, beyond the 4h a wall particle an owned
   // particle sees reads (the fluid within 2h of itself), with room for the steps' motion.
   const ParticleStore<2>& scene = whole.store();
-  std::array<double, 2> lo, hi;
-  for (int d = 0; d < 2; ++d) {
-    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
-    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
-  }
-  CellList<2> cells(lo, hi, 2.0 * whole.smoothingLength());
-  cells.build(scene);
-  const CellGrid<2> grid = interiorGrid(cells);
-  const std::vector<double> weights = interiorCellCounts(cells);
-  const auto split = decomposeCells(grid, weights, comm.size());
-  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
-  const std::vector<std::int32_t>& owner = std::get<Decomposition>(split).owner;
-  std::vector<std::int64_t> cellOfFluid;
-  for (Eigen::Index i = 0; i < scene.nFluid; ++i) {
-    const Eigen::Index c = cells.cellOf(scene, i);  // with the grid's padding cell on each side
-    std::int64_t interior = 0, stride = 1, full = c;
-    for (int d = 0; d < 2; ++d) {
-      interior += (full % cells.gridSize()[d] - 1) * stride;
-      full /= cells.gridSize()[d];
-      stride *= grid.cells[d];
-    }
-    cellOfFluid.push_back(interior);
-  }
-  SceneDomain<2> part = domainOfScene<2>(scene, grid, owner, cellOfFluid, comm.rank(), 3);
+  SceneDomain<2> part = splitScene(st, scene, 2.0 * whole.smoothingLength(), comm, 3).part;
   EXPECT_EQ(comm.sum(static_cast<std::int64_t>(part.store.nOwned())), scene.nFluid);
   if (comm.size() > 1) {
     EXPECT_GT(part.store.nHalo, 100);
@@ -97,21 +106,9 @@ TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
   st.fluids[0].velocity_ms = {0.5, -0.5, 0.0};
   Simulation<2> whole(st, buildScene<2>(st));
   const ParticleStore<2>& scene = whole.store();
-  std::array<double, 2> lo, hi;
-  for (int d = 0; d < 2; ++d) {
-    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
-    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
-  }
-  const double edge_m = 2.0 * whole.smoothingLength();
-  CellList<2> cells(lo, hi, edge_m);
-  cells.build(scene);
-  const CellGrid<2> grid = interiorGrid(cells);
-  const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
-  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
-  const DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, 3);
-  std::vector<std::int64_t> cellOfFluid;
-  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
-  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), map.layers());
+  Split split = splitScene(st, scene, 2.0 * whole.smoothingLength(), comm, 3);
+  const DomainMap<2>& map = split.map;
+  SceneDomain<2>& part = split.part;
 
   std::optional<HaloExchange<2>> halo;
   halo.emplace(comm, part.links);
@@ -153,27 +150,18 @@ TEST(HaloExchange, AParticleMovedTooFarStopsEveryRank) {
   const Communicator comm = Communicator::world();
   const Settings st = bench::scalingScene(2, 10000);
   const ParticleStore<2> scene = buildScene<2>(st);
-  std::array<double, 2> lo, hi;
-  for (int d = 0; d < 2; ++d) {
-    lo[d] = std::min(st.domain.min[d], scene.x()[d].minCoeff());
-    hi[d] = std::max(st.domain.max[d], scene.x()[d].maxCoeff());
-  }
   const double edge_m = 2.0 * st.numerics.smoothingRatio * st.numerics.spacing_m;
-  CellList<2> cells(lo, hi, edge_m);
-  cells.build(scene);
-  const CellGrid<2> grid = interiorGrid(cells);
-  const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
-  ASSERT_TRUE(std::holds_alternative<Decomposition>(split));
-  const DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, 1);
+  Split split = splitScene(st, scene, edge_m, comm, 1);
+  const DomainMap<2>& map = split.map;
+  const CellGrid<2>& grid = map.grid();
+  const std::array<double, 2>& lo = split.lo;
   int far = -1;  // a rank not next to rank 0
   for (int r = 1; r < comm.size() && far < 0; ++r) {
     const auto& n = map.neighbourRanks(0);
     if (std::find(n.begin(), n.end(), r) == n.end()) far = r;
   }
   if (far < 0) GTEST_SKIP() << "every rank is next to rank 0 (" << comm.size() << " ranks)";
-  std::vector<std::int64_t> cellOfFluid;
-  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
-  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), map.layers());
+  SceneDomain<2>& part = split.part;
   if (comm.rank() == 0) {
     // Particle 0 of rank 0 onto the centre of one of rank `far`'s cells.
     std::int64_t target = 0;
