@@ -61,6 +61,20 @@ struct FluidSums {
     internal_J += o.internal_J;
     for (int d = 0; d < 3; ++d) momentum[d] += o.momentum[d];
   }
+  void across(const Communicator& comm) {
+    xmin = comm.min(xmin);
+    xmax = comm.max(xmax);
+    zmin = comm.min(zmin);
+    zmax = comm.max(zmax);
+    maxPressure_Pa = comm.max(maxPressure_Pa);
+    minDensity = comm.min(minDensity);
+    maxDensity = comm.max(maxDensity);
+    maxSpeed_ms = comm.max(maxSpeed_ms);
+    kinetic_J = comm.sum(kinetic_J);
+    potential_J = comm.sum(potential_J);
+    internal_J = comm.sum(internal_J);
+    for (int d = 0; d < 3; ++d) momentum[d] = comm.sum(momentum[d]);
+  }
 };
 
 /// The largest wall pressure.
@@ -76,12 +90,12 @@ struct LargestPressure {
 }  // namespace
 
 template <int D>
-FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
+FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings, const Communicator& comm) {
   FluidStats st;
-  st.fluidParticles = s.nOwned();
+  st.fluidParticles = comm.sum(static_cast<std::int64_t>(s.nOwned()));
   const double dx = settings.numerics.spacing_m;
-  if (s.nOwned() == 0) return st;
-  const FluidSums<D> sums = reduceOver(s.owned(), FluidSums<D>{&s, &settings, s.isActive(Field::Energy)});
+  if (st.fluidParticles == 0) return st;
+  const FluidSums<D> sums = reduceGlobal(comm, s.owned(), FluidSums<D>{&s, &settings, s.isActive(Field::Energy)});
   st.maxPressure_Pa = sums.maxPressure_Pa;
   st.minDensity = sums.minDensity;
   st.maxDensity = sums.maxDensity;
@@ -95,7 +109,7 @@ FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings) {
   st.maxWallPressure_Pa = reduceOver(s.walls(), LargestPressure<D>{&s}).p_Pa;
   const double rho0 = settings.physics.density_kgm3;
   st.maxDensityDeviation = std::max(std::abs(st.maxDensity / rho0 - 1.0), std::abs(st.minDensity / rho0 - 1.0));
-  st.insideWalls = static_cast<std::int64_t>(particlesInsideWalls(s, settings).size());
+  st.insideWalls = comm.sum(static_cast<std::int64_t>(particlesInsideWalls(s, settings).size()));
   return st;
 }
 
@@ -416,8 +430,8 @@ std::string likelyCause(const HealthProblem& pb, const Settings& st, const StepL
   return cause;
 }
 
-template FluidStats measureFluid<2>(const ParticleStore<2>&, const Settings&);
-template FluidStats measureFluid<3>(const ParticleStore<3>&, const Settings&);
+template FluidStats measureFluid<2>(const ParticleStore<2>&, const Settings&, const Communicator&);
+template FluidStats measureFluid<3>(const ParticleStore<3>&, const Settings&, const Communicator&);
 template std::vector<Eigen::Index> particlesInsideWalls<2>(const ParticleStore<2>&, const Settings&);
 template std::vector<Eigen::Index> particlesInsideWalls<3>(const ParticleStore<3>&, const Settings&);
 template double minPairDistance<2>(const ParticleStore<2>&, const CellList<2>&);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/communicator.hpp"
 #include "engine/particle_store.hpp"
 #include "engine/settings.hpp"
 #include "engine/time_step.hpp"
@@ -32,9 +33,12 @@ struct FluidStats {
   double minPairDistanceOverDx = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Serial sums, so the values do not depend on the thread count.
+/// Serial sums, so the values do not depend on the thread count. Over the owned particles of
+/// every rank of `comm` (a collective then; sums added in rank order), except the largest wall
+/// pressure, which is this rank's: with the walls on every rank, a wall's pressure is right only
+/// where fluid is near it (docs/mpi.md).
 template <int D>
-FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings);
+FluidStats measureFluid(const ParticleStore<D>& s, const Settings& settings, const Communicator& comm = {});
 
 /// Indices of fluid particles behind the surface of a wall (inside its solid side): for a
 /// segment or rectangle, a negative distance along the normal within the wall's extent; for a

@@ -18,6 +18,7 @@
 #include "bench/bench_scenes.hpp"
 #include "engine/communicator.hpp"
 #include "engine/decomposition.hpp"
+#include "engine/diagnostics.hpp"
 #include "engine/halo_exchange.hpp"
 #include "engine/scene_builder.hpp"
 #include "engine/simulation.hpp"
@@ -141,6 +142,25 @@ TEST(HaloExchange, MigratingDomainsFollowTheWholeSceneFor300Steps) {
                   Field::Stress, Field::Energy})
     EXPECT_LE(largestOwnedDifference(dom.store(), whole.store(), f), 1e-10) << "field " << static_cast<int>(f);
   if (comm.isRoot()) std::printf("migrated %lld particles over 300 steps\n", static_cast<long long>(migratedAll));
+
+  // The timeseries' quantities over every rank's particles are the whole scene's: extremes
+  // exactly as far as the fields agree (1e-10 above), sums added in another order (rank order).
+  const FluidStats a = measureFluid(dom.store(), st, comm), b = measureFluid(whole.store(), st);
+  EXPECT_EQ(a.fluidParticles, b.fluidParticles);
+  const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-10 * std::max(std::abs(y), 1e-30); };
+  EXPECT_TRUE(near(a.width_m, b.width_m)) << a.width_m << " vs " << b.width_m;
+  EXPECT_TRUE(near(a.height_m, b.height_m)) << a.height_m << " vs " << b.height_m;
+  EXPECT_TRUE(near(a.kineticEnergy_J, b.kineticEnergy_J)) << a.kineticEnergy_J << " vs " << b.kineticEnergy_J;
+  EXPECT_TRUE(near(a.potentialEnergy_J, b.potentialEnergy_J)) << a.potentialEnergy_J << " vs " << b.potentialEnergy_J;
+  EXPECT_TRUE(near(a.internalEnergy_J, b.internalEnergy_J)) << a.internalEnergy_J << " vs " << b.internalEnergy_J;
+  EXPECT_TRUE(near(a.maxPressure_Pa, b.maxPressure_Pa)) << a.maxPressure_Pa << " vs " << b.maxPressure_Pa;
+  EXPECT_TRUE(near(a.maxSpeed_ms, b.maxSpeed_ms)) << a.maxSpeed_ms << " vs " << b.maxSpeed_ms;
+  EXPECT_TRUE(near(a.minDensity, b.minDensity) && near(a.maxDensity, b.maxDensity));
+  // Momentum: a sum of terms of both signs, so relative to sqrt(2 E_k M) >= sum m |v|'s share,
+  // not to itself.
+  const double mass_kg = whole.store().m().head(whole.store().nFluid).sum();
+  for (int d = 0; d < 2; ++d)
+    EXPECT_LE(std::abs(a.momentum[d] - b.momentum[d]), 1e-10 * std::sqrt(2.0 * b.kineticEnergy_J * mass_kg));
 }
 
 // A particle that jumps beyond its rank's neighbours (here: moved into the cells of a rank that is
