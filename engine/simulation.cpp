@@ -3,8 +3,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <variant>
 
@@ -142,7 +142,8 @@ void Simulation<D>::buildStep(const Kernel& kernel, const Law& law) {
   if (sc.artificialStress) hydroReads.push_back(F::ArtificialStress);
   if (sc.laplacianViscosity) hydroReads.push_back(F::NoSlipVelocity);
   // The step, in the order it runs. One entry a pass: its name, when the scheme runs it, whether it
-  // is part of the force evaluation, what it does, and the optional fields it writes.
+  // is part of the force evaluation, what it does, the optional fields it writes, and the fields it
+  // reads of halo particles.
   Declared table[] = {
       // Before the drift: the cell list (or, with stress, the step's neighbour list) is still the one
       // built on these positions, and a checkpoint between steps holds the unshifted state.
