@@ -186,14 +186,14 @@ std::variant<Decomposition, DecompositionError> decomposeCells(const CellGrid<D>
 }
 
 template <int D>
-std::vector<int> haloRanks(const CellGrid<D>& grid, std::span<const std::int32_t> owner, int rank, int layers) {
-  std::vector<char> isHalo;
+std::vector<std::vector<std::int32_t>> ownersNear(const CellGrid<D>& grid, std::span<const std::int32_t> owner, int layers) {
+  std::vector<std::vector<std::int32_t>> near(static_cast<std::size_t>(grid.cellCount()));
   CellBox<D> all;
   all.hi = grid.cells;
   CellGrid<D> offsets;  // the block of offsets -layers .. layers along every axis
   offsets.cells.fill(2 * layers + 1);
   forEachCell(grid, all, [&](std::int64_t c, const std::array<std::int64_t, D>& k) {
-    if (owner[static_cast<std::size_t>(c)] != rank) return;
+    std::vector<std::int32_t>& ranks = near[static_cast<std::size_t>(c)];
     for (std::int64_t o = 0; o < offsets.cellCount(); ++o) {
       std::int64_t rest = o, neighbour = 0, stride = 1;
       bool inside = true;
@@ -205,16 +205,24 @@ std::vector<int> haloRanks(const CellGrid<D>& grid, std::span<const std::int32_t
         neighbour += kk * stride;
         stride *= grid.cells[d];
       }
-      if (!inside) continue;
-      const int other = owner[static_cast<std::size_t>(neighbour)];
-      if (other == rank) continue;
-      if (static_cast<std::size_t>(other) >= isHalo.size()) isHalo.resize(static_cast<std::size_t>(other) + 1, 0);
-      isHalo[static_cast<std::size_t>(other)] = 1;
+      if (inside) ranks.push_back(owner[static_cast<std::size_t>(neighbour)]);
     }
+    std::sort(ranks.begin(), ranks.end());
+    ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
   });
+  return near;
+}
+
+template <int D>
+std::vector<int> haloRanks(const CellGrid<D>& grid, std::span<const std::int32_t> owner, int rank, int layers) {
+  const auto near = ownersNear(grid, owner, layers);
   std::vector<int> ranks;
-  for (std::size_t r = 0; r < isHalo.size(); ++r)
-    if (isHalo[r]) ranks.push_back(static_cast<int>(r));
+  for (std::size_t c = 0; c < near.size(); ++c)
+    if (owner[c] == rank)
+      for (const std::int32_t other : near[c])
+        if (other != rank) ranks.push_back(other);
+  std::sort(ranks.begin(), ranks.end());
+  ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
   return ranks;
 }
 
@@ -222,5 +230,7 @@ template std::variant<Decomposition, DecompositionError> decomposeCells<2>(const
 template std::variant<Decomposition, DecompositionError> decomposeCells<3>(const CellGrid<3>&, std::span<const double>, int);
 template std::vector<int> haloRanks<2>(const CellGrid<2>&, std::span<const std::int32_t>, int, int);
 template std::vector<int> haloRanks<3>(const CellGrid<3>&, std::span<const std::int32_t>, int, int);
+template std::vector<std::vector<std::int32_t>> ownersNear<2>(const CellGrid<2>&, std::span<const std::int32_t>, int);
+template std::vector<std::vector<std::int32_t>> ownersNear<3>(const CellGrid<3>&, std::span<const std::int32_t>, int);
 
 }  // namespace sph

@@ -61,6 +61,12 @@ std::variant<Decomposition, DecompositionError> decomposeCells(const CellGrid<D>
 template <int D>
 std::vector<int> haloRanks(const CellGrid<D>& grid, std::span<const std::int32_t> owner, int rank, int layers);
 
+/// For each cell of `grid`, the ranks owning a cell within `layers` cells of it (the (2 layers +
+/// 1)^D block around it, itself included; periodic axes wrap), ascending: the ranks that keep a
+/// copy of the particles in that cell.
+template <int D>
+std::vector<std::vector<std::int32_t>> ownersNear(const CellGrid<D>& grid, std::span<const std::int32_t> owner, int layers);
+
 /// The interior of a CellList's grid (without its one cell of padding on every side, which never
 /// holds a particle) and its periodic axes: the grid a run decomposes.
 template <int D>

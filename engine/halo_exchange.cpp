@@ -96,65 +96,20 @@ void HaloExchange<D>::exchange(ParticleStore<D>& s, std::span<const Field> field
   }
 }
 
-namespace {
-
-/// For each cell of `grid`, the ranks owning a cell within `layers` cells of it (along every
-/// axis; periodic axes wrap), ascending.
 template <int D>
-std::vector<std::vector<std::int32_t>> nearbyOwners(const CellGrid<D>& grid, std::span<const std::int32_t> owner,
-                                                    int layers) {
-  const std::int64_t n = grid.cellCount();
-  std::vector<std::vector<std::int32_t>> near(static_cast<std::size_t>(n));
-  std::array<std::int64_t, D> k{};
-  for (std::int64_t c = 0; c < n; ++c) {
-    std::vector<std::int32_t>& ranks = near[static_cast<std::size_t>(c)];
-    std::array<int, D> o;
-    o.fill(-layers);
-    for (bool more = true; more;) {
-      std::int64_t cell = 0, stride = 1;
-      bool inside = true;
-      for (int d = 0; d < D; ++d) {
-        std::int64_t m = k[d] + o[d];
-        if (grid.periodic[d]) m = ((m % grid.cells[d]) + grid.cells[d]) % grid.cells[d];
-        else if (m < 0 || m >= grid.cells[d]) inside = false;
-        cell += m * stride;
-        stride *= grid.cells[d];
-      }
-      if (inside) ranks.push_back(owner[static_cast<std::size_t>(cell)]);
-      more = false;
-      for (int d = 0; d < D; ++d) {
-        if (++o[d] <= layers) { more = true; break; }
-        o[d] = -layers;
-      }
-    }
-    std::sort(ranks.begin(), ranks.end());
-    ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
-    for (int d = 0; d < D && ++k[d] == grid.cells[d]; ++d) k[d] = 0;
-  }
-  return near;
-}
-
-}  // namespace
-
-template <int D>
-SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const CellGrid<D>& grid,
-                             std::span<const std::int32_t> cellOwner, std::span<const std::int64_t> cellOfFluid,
-                             int rank, int layers) {
-  if (static_cast<Eigen::Index>(cellOfFluid.size()) != scene.nFluid || scene.nHalo != 0)
-    throw std::invalid_argument("domainOfScene: one cell per fluid particle of a scene without a halo");
-  const auto near = nearbyOwners(grid, cellOwner, layers);
-  const auto ownerOf = [&](Eigen::Index i) { return cellOwner[static_cast<std::size_t>(cellOfFluid[static_cast<std::size_t>(i)])]; };
-  const auto isNear = [&](Eigen::Index i, int r) {
-    const auto& ranks = near[static_cast<std::size_t>(cellOfFluid[static_cast<std::size_t>(i)])];
-    return std::binary_search(ranks.begin(), ranks.end(), r);
-  };
+SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const DomainMap<D>& map, int rank) {
+  if (scene.nHalo != 0) throw std::invalid_argument("domainOfScene: a scene without a halo");
+  std::vector<std::int64_t> cellOf(static_cast<std::size_t>(scene.nFluid));
+  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOf[static_cast<std::size_t>(i)] = map.cellOf(scene, i);
+  const auto ownerOf = [&](Eigen::Index i) { return map.ownerOf(cellOf[static_cast<std::size_t>(i)]); };
+  const auto isNear = [&](Eigen::Index i, int r) { return map.nearRank(cellOf[static_cast<std::size_t>(i)], r); };
 
   std::vector<Eigen::Index> rows;  // scene rows, in the domain's order
   for (Eigen::Index i = 0; i < scene.nFluid; ++i)
     if (ownerOf(i) == rank) rows.push_back(i);
   const auto nOwned = static_cast<Eigen::Index>(rows.size());
   SceneDomain<D> dom;
-  for (const int q : haloRanks(grid, cellOwner, rank, layers)) {
+  for (const int q : map.neighbourRanks(rank)) {
     HaloLink link;
     link.rank = q;
     for (Eigen::Index k = 0; k < nOwned; ++k)
@@ -198,9 +153,17 @@ DomainMap<D>::DomainMap(const std::array<double, D>& lo_m, double edge_m, const 
     : lo_m_(lo_m), edge_m_(edge_m), grid_(grid), owner_(std::move(owner)), layers_(layers) {
   if (static_cast<std::int64_t>(owner_.size()) != grid_.cellCount())
     throw std::invalid_argument("DomainMap: one owner per cell");
-  near_ = nearbyOwners(grid_, owner_, layers_);
+  near_ = ownersNear(grid_, std::span<const std::int32_t>(owner_), layers_);
+  // A rank's neighbours: the other owners near any of its cells (haloRanks, for every rank at once).
   const int ranks = owner_.empty() ? 1 : 1 + *std::max_element(owner_.begin(), owner_.end());
-  for (int r = 0; r < ranks; ++r) neighbours_.push_back(haloRanks(grid_, owner_, r, layers_));
+  neighbours_.resize(static_cast<std::size_t>(ranks));
+  for (std::size_t c = 0; c < near_.size(); ++c)
+    for (const std::int32_t r : near_[c])
+      if (r != owner_[c]) neighbours_[static_cast<std::size_t>(owner_[c])].push_back(r);
+  for (std::vector<int>& n : neighbours_) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
 }
 
 template <int D>
@@ -312,10 +275,8 @@ template class DomainMap<2>;
 template class DomainMap<3>;
 template SceneDomain<2> redistribute<2>(const ParticleStore<2>&, const DomainMap<2>&, const Communicator&, Redistribution*);
 template SceneDomain<3> redistribute<3>(const ParticleStore<3>&, const DomainMap<3>&, const Communicator&, Redistribution*);
-template SceneDomain<2> domainOfScene<2>(const ParticleStore<2>&, const CellGrid<2>&, std::span<const std::int32_t>,
-                                         std::span<const std::int64_t>, int, int);
-template SceneDomain<3> domainOfScene<3>(const ParticleStore<3>&, const CellGrid<3>&, std::span<const std::int32_t>,
-                                         std::span<const std::int64_t>, int, int);
+template SceneDomain<2> domainOfScene<2>(const ParticleStore<2>&, const DomainMap<2>&, int);
+template SceneDomain<3> domainOfScene<3>(const ParticleStore<3>&, const DomainMap<3>&, int);
 template ParticleStore<2> storeOfRows<2>(const ParticleStore<2>&, std::span<const Eigen::Index>, Eigen::Index);
 template ParticleStore<3> storeOfRows<3>(const ParticleStore<3>&, std::span<const Eigen::Index>, Eigen::Index);
 

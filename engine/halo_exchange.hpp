@@ -68,17 +68,6 @@ struct SceneDomain {
   std::vector<HaloLink> links;
 };
 
-/// Splits `scene` (held whole by every rank) by the owner of each fluid particle's cell:
-/// `cellOfFluid[i]` is fluid particle i's cell in `grid`, `cellOwner` the decomposition's owner of
-/// each cell. Rank `rank` keeps its own fluid particles (in scene order), then as its halo every
-/// other rank's fluid particles in a cell within `layers` cells of one it owns (by owner rank, each
-/// in scene order), then every wall and dummy particle (replicated: walls do not move). Links go
-/// to the ranks haloRanks() gives, so that they match across the ranks (a link may be empty).
-template <int D>
-SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const CellGrid<D>& grid,
-                             std::span<const std::int32_t> cellOwner, std::span<const std::int64_t> cellOfFluid,
-                             int rank, int layers);
-
 /// The cell grid every rank shares and the owner of each of its cells: where a particle
 /// belongs, and which ranks keep a copy of it (those owning a cell within `layers` cells of its
 /// own). Built alike on every rank.
@@ -108,6 +97,14 @@ class DomainMap {
   std::vector<std::vector<std::int32_t>> near_;  ///< per cell, the owners within `layers`, ascending
   std::vector<std::vector<int>> neighbours_;     ///< per rank
 };
+
+/// Splits `scene` (held whole by every rank) by the owner of each fluid particle's cell in `map`:
+/// rank `rank` keeps its own fluid particles (in scene order), then as its halo every other
+/// rank's fluid particles in a cell within the map's layers of one it owns (by owner rank, each in
+/// scene order), then every wall and dummy particle (replicated: walls do not move). Links go to
+/// the map's neighbour ranks, so that they match across the ranks (a link may be empty).
+template <int D>
+SceneDomain<D> domainOfScene(const ParticleStore<D>& scene, const DomainMap<D>& map, int rank);
 
 /// What a redistribution moved.
 struct Redistribution {

@@ -50,9 +50,7 @@ Split splitScene(const Settings& st, const ParticleStore<2>& scene, double edge_
   const auto split = decomposeCells(grid, interiorCellCounts(cells), comm.size());
   if (const auto* error = std::get_if<DecompositionError>(&split)) throw std::runtime_error(error->message);
   DomainMap<2> map(lo, edge_m, grid, std::get<Decomposition>(split).owner, layers);
-  std::vector<std::int64_t> cellOfFluid;
-  for (Eigen::Index i = 0; i < scene.nFluid; ++i) cellOfFluid.push_back(map.cellOf(scene, i));
-  SceneDomain<2> part = domainOfScene<2>(scene, grid, map.owner(), cellOfFluid, comm.rank(), layers);
+  SceneDomain<2> part = domainOfScene<2>(scene, map, comm.rank());
   return {lo, std::move(map), std::move(part)};
 }
 
